@@ -1,0 +1,41 @@
+# libsedsph: the solver library; sph-solve is a thin executable over it.
+add_library(sedsph STATIC
+  core/cell_list.cpp
+  core/field_registry.cpp
+  core/geometry.cpp
+  core/initial_state.cpp
+  core/kernel.cpp
+  core/neighbours.cpp
+  core/particle_set.cpp
+  core/simulation.cpp
+  core/watchdog.cpp
+  effects/artificial_viscosity.cpp
+  effects/continuity.cpp
+  effects/density_diffusion.cpp
+  effects/free_surface.cpp
+  effects/gate.cpp
+  effects/gravity.cpp
+  effects/kernel_correction.cpp
+  effects/laminar_viscosity.cpp
+  effects/pressure_gradient.cpp
+  effects/registry.cpp
+  effects/tait_eos.cpp
+  effects/wall_boundary.cpp
+  integrate/predictor_corrector.cpp
+  io/checkpoint.cpp
+  io/json_writer.cpp
+  io/params.cpp
+  io/pvd_series.cpp
+  io/scene_reader.cpp
+  io/vtu_writer.cpp
+  run/run_log.cpp
+  run/runner.cpp
+  run/summary.cpp
+)
+target_include_directories(sedsph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sedsph
+  PUBLIC OpenMP::OpenMP_CXX
+  PRIVATE tomlplusplus::tomlplusplus VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+
+add_executable(sph-solve app/sph_solve.cpp)
+target_link_libraries(sph-solve PRIVATE sedsph CLI11::CLI11)

@@ -1,0 +1,33 @@
+// sph-solve SCENE [--out DIR] [--threads N] [--end T] [--restart] [--overwrite] [--quiet]
+#include <CLI/CLI.hpp>
+
+#include "run/runner.hpp"
+
+int main(int argc, char** argv) {
+  sedsph::RunOptions opt;
+  CLI::App app{"sedsph: 2D weakly compressible SPH for water-sediment flows. Writes VTU frames, a .pvd "
+               "collection, checkpoints and summary.json into the run directory."};
+  app.add_option("scene", opt.scene, "scene file (TOML), e.g. cases/dam_break_wet/scene.toml")->required();
+  app.add_option("--out", opt.out, "run directory (default: runs/<case>[_<variant>])");
+  app.add_option("--threads", opt.threads, "OpenMP threads (default: all cores)");
+  app.add_option("--end", opt.end, "end time, s (overrides [time] end)");
+  std::string restartDir;
+  app.add_option("--restart", restartDir, "resume the run in DIR from its last complete checkpoint");
+  app.add_flag("--overwrite", opt.overwrite, "replace an existing run directory");
+  app.add_flag("--quiet", opt.quiet, "no console output (log.txt still written)");
+  app.add_option("--progress", opt.progressSeconds, "seconds between progress lines (default 5)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : sedsph::kExitBadInput;
+  }
+  if (!restartDir.empty()) {
+    if (!opt.out.empty() && opt.out != restartDir) {
+      std::cerr << "sph-solve: give the run directory once: --restart DIR (or --out DIR --restart DIR)\n";
+      return sedsph::kExitBadInput;
+    }
+    opt.out = restartDir;
+    opt.restart = true;
+  }
+  return sedsph::runScene(opt);
+}

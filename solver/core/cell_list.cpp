@@ -1,0 +1,46 @@
+#include "core/cell_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace sedsph {
+
+void CellList::rebuild(std::span<const double> x, std::span<const double> z, double support) {
+  const std::size_t n = x.size();
+  double xmin = std::numeric_limits<double>::max(), xmax = -xmin, zmin = xmin, zmax = -xmin;
+  for (std::size_t i = 0; i < n; ++i) {
+    xmin = std::min(xmin, x[i]);
+    xmax = std::max(xmax, x[i]);
+    zmin = std::min(zmin, z[i]);
+    zmax = std::max(zmax, z[i]);
+  }
+  if (n == 0) xmin = xmax = zmin = zmax = 0.0;
+  if (!std::isfinite(xmin + xmax + zmin + zmax))
+    throw std::runtime_error("cell list: non-finite particle position");
+  x0_ = xmin;
+  z0_ = zmin;
+  inv_ = 1.0 / support;
+  nx_ = static_cast<int>((xmax - xmin) * inv_) + 1;
+  nz_ = static_cast<int>((zmax - zmin) * inv_) + 1;
+  const std::size_t ncells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(nz_);
+  if (ncells > (std::size_t{1} << 31)) throw std::runtime_error("cell list: domain too large for the grid");
+
+  cell_.resize(n);
+  start_.assign(ncells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cx = std::min(static_cast<int>((x[i] - x0_) * inv_), nx_ - 1);
+    const int cz = std::min(static_cast<int>((z[i] - z0_) * inv_), nz_ - 1);
+    cell_[i] = cx + nx_ * cz;
+    ++start_[static_cast<std::size_t>(cell_[i]) + 1];
+  }
+  for (std::size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
+  sorted_.resize(n);
+  std::vector<std::uint32_t>& fill = fillScratch_;
+  fill.assign(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    sorted_[fill[static_cast<std::size_t>(cell_[i])]++] = static_cast<std::uint32_t>(i);
+}
+
+}  // namespace sedsph

@@ -1,0 +1,32 @@
+#pragma once
+// Cell-linked list on a uniform grid of square cells no smaller than the kernel support: every
+// neighbour of a particle lies in its own cell or one of the eight around it.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace sedsph {
+
+class CellList {
+ public:
+  /// Bins the points (x[i], z[i]) into cells of edge >= support over their bounding box.
+  /// Stable: within a cell, particles keep their index order.
+  void rebuild(std::span<const double> x, std::span<const double> z, double support);
+
+  int nx() const { return nx_; }
+  int nz() const { return nz_; }
+  int cellOf(std::size_t i) const { return cell_[i]; }
+  int cellX(std::size_t i) const { return cell_[i] % nx_; }
+  int cellZ(std::size_t i) const { return cell_[i] / nx_; }
+  /// Particles of cell c: sorted()[start(c) .. start(c + 1)).
+  std::uint32_t start(int c) const { return start_[static_cast<std::size_t>(c)]; }
+  std::span<const std::uint32_t> sorted() const { return sorted_; }
+
+ private:
+  int nx_ = 0, nz_ = 0;
+  double x0_ = 0.0, z0_ = 0.0, inv_ = 0.0;
+  std::vector<int> cell_;
+  std::vector<std::uint32_t> start_, sorted_, fillScratch_;
+};
+
+}  // namespace sedsph

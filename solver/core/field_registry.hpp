@@ -1,0 +1,41 @@
+#pragma once
+// Per-particle arrays owned by effects ("mu_eff", "nu_t", "yielded", ...), registered by name so that
+// sorting, recycling, output and checkpoints handle them without knowing which effect made them.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace sedsph {
+
+enum class FieldType : std::uint8_t { Real, Flag };  // Flag: 0/1 values, written as Int32
+
+class FieldRegistry {
+ public:
+  struct Field {
+    std::string name;
+    std::string unit;
+    FieldType type = FieldType::Real;
+    std::vector<double> values;
+  };
+
+  /// Adds (or returns the existing) field of this name, sized to the current particle count.
+  std::vector<double>& add(const std::string& name, const std::string& unit,
+                           FieldType type = FieldType::Real);
+  std::vector<double>* find(const std::string& name);
+  const std::vector<double>* find(const std::string& name) const;
+  const Field* field(const std::string& name) const;
+
+  const std::vector<Field>& fields() const { return fields_; }
+  std::vector<Field>& fields() { return fields_; }
+
+  void resize(std::size_t n);
+  /// out[k] = in[order[k]] for every field.
+  void permute(std::span<const std::uint32_t> order);
+
+ private:
+  std::vector<Field> fields_;
+  std::size_t size_ = 0;
+};
+
+}  // namespace sedsph

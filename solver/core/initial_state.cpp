@@ -1,0 +1,194 @@
+#include "core/initial_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include "core/constants.hpp"
+
+namespace sedsph {
+
+namespace {
+
+/// Tolerance for lattice points that fall on a region edge, in units of dr.
+constexpr double kLatticeEps = 1e-9;
+
+struct PointHash {  // points binned in cells of edge dr, for the "closer than dr/2" tests
+  double dr;
+  std::unordered_map<long long, std::vector<Vec2>> cells;
+  static long long key(long cx, long cz) { return (cx << 32) ^ (cz & 0xffffffffLL); }
+  long cell(double v) const { return static_cast<long>(std::floor(v / dr)); }
+  void add(const Vec2& p) { cells[key(cell(p[0]), cell(p[1]))].push_back(p); }
+  bool near(const Vec2& p, double radius) const {
+    const long cx = cell(p[0]), cz = cell(p[1]);
+    for (long a = cx - 1; a <= cx + 1; ++a)
+      for (long b = cz - 1; b <= cz + 1; ++b) {
+        auto it = cells.find(key(a, b));
+        if (it == cells.end()) continue;
+        for (const auto& q : it->second)
+          if (std::hypot(q[0] - p[0], q[1] - p[1]) < radius) return true;
+      }
+    return false;
+  }
+};
+
+struct WallPoint {
+  Vec2 p;
+  Kind kind;
+  std::uint8_t body;
+};
+
+void polylineLayers(const WallSpec& w, std::uint8_t body, double dr, PointHash& hash, std::vector<WallPoint>& out) {
+  const double band = w.layers * dr;
+  for (std::size_t s = 0; s + 1 < w.polyline.size(); ++s) {
+    const Vec2 &a = w.polyline[s], &b = w.polyline[s + 1];
+    const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const Vec2 d{(b[0] - a[0]) / len, (b[1] - a[1]) / len};
+    const Vec2 solid = w.fluidOnLeft ? Vec2{d[1], -d[0]} : Vec2{-d[1], d[0]};
+    const long along = static_cast<long>(std::ceil(len / dr - kLatticeEps));
+    for (int l = 0; l < w.layers; ++l) {
+      const double off = (l + 0.5) * dr;
+      // Extend past both ends by the band so that corners are filled; the depth test trims the rest.
+      for (long j = -w.layers; j < along + w.layers; ++j) {
+        const double t = (static_cast<double>(j) + 0.5) * dr;
+        const Vec2 p{a[0] + t * d[0] + off * solid[0], a[1] + t * d[1] + off * solid[1]};
+        const double depth = depthBehindWall(w, p[0], p[1]);
+        if (depth <= 0.0 || depth > band * (1.0 + kLatticeEps) || hash.near(p, 0.5 * dr)) continue;
+        hash.add(p);
+        out.push_back({p, depth < dr ? Kind::Wall : Kind::Dummy, body});
+      }
+    }
+  }
+}
+
+void boxWall(const Box& box, std::uint8_t body, double dr, PointHash& hash, std::vector<WallPoint>& out) {
+  const long i0 = static_cast<long>(std::ceil(box.min[0] / dr - 0.5 - kLatticeEps));
+  const long i1 = static_cast<long>(std::floor(box.max[0] / dr - 0.5 + kLatticeEps));
+  const long k0 = static_cast<long>(std::ceil(box.min[1] / dr - 0.5 - kLatticeEps));
+  const long k1 = static_cast<long>(std::floor(box.max[1] / dr - 0.5 + kLatticeEps));
+  for (long k = k0; k <= k1; ++k)
+    for (long i = i0; i <= i1; ++i) {
+      const Vec2 p{(i + 0.5) * dr, (k + 0.5) * dr};
+      if (hash.near(p, 0.5 * dr)) continue;
+      hash.add(p);
+      out.push_back({p, Kind::Wall, body});
+    }
+}
+
+}  // namespace
+
+double depthBehindWall(const WallSpec& w, double x, double z) {
+  if (w.box) {
+    const Box& b = *w.box;
+    const double inside = std::min({x - b.min[0], b.max[0] - x, z - b.min[1], b.max[1] - z});
+    return inside;
+  }
+  const PolylineDistance d = polylineDistance(w.polyline, x, z);
+  const int solidSide = w.fluidOnLeft ? -1 : 1;
+  return d.side == solidSide ? d.distance : -d.distance;
+}
+
+ParticleSet buildParticles(const Scene& scene) {
+  const double dr = scene.dr;
+  // Fluid lattice: (k, i) -> phase; std::map gives a deterministic row-major order.
+  std::map<std::pair<long, long>, std::uint8_t> lattice;
+  for (const auto& f : scene.fills) {
+    const Box b = f.region.bounds();
+    const long i0 = static_cast<long>(std::ceil(b.min[0] / dr - 0.5 - kLatticeEps));
+    const long i1 = static_cast<long>(std::floor(b.max[0] / dr - 0.5 + kLatticeEps));
+    const long k0 = static_cast<long>(std::ceil(b.min[1] / dr - 0.5 - kLatticeEps));
+    const long k1 = static_cast<long>(std::floor(b.max[1] / dr - 0.5 + kLatticeEps));
+    for (long k = k0; k <= k1; ++k)
+      for (long i = i0; i <= i1; ++i)
+        if (f.region.contains((i + 0.5) * dr, (k + 0.5) * dr)) lattice[{k, i}] = f.phase;
+  }
+
+  PointHash hash{dr, {}};
+  std::vector<WallPoint> walls;
+  for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+    const auto body = static_cast<std::uint8_t>(w + 1);
+    const WallSpec& spec = scene.walls[w];
+    if (spec.box)
+      boxWall(*spec.box, body, dr, hash, walls);
+    else
+      polylineLayers(spec, body, dr, hash, walls);
+  }
+
+  ParticleSet ps;
+  for (const auto& [ki, phase] : lattice) {
+    const Vec2 p{(ki.second + 0.5) * dr, (ki.first + 0.5) * dr};
+    bool blocked = hash.near(p, 0.5 * dr);
+    for (const auto& w : scene.walls)
+      blocked = blocked || (depthBehindWall(w, p[0], p[1]) > 0.0 &&
+                            depthBehindWall(w, p[0], p[1]) <= (w.box ? 1e300 : w.layers * dr));
+    if (blocked) continue;
+    const PhaseSpec& ph = scene.phases[phase];
+    const std::size_t i = ps.add(p[0], p[1], Kind::Fluid, phase, ph.rho0 * dr * dr, ph.rho0);
+    ps.mu[i] = ph.rho0 * ph.nu;
+  }
+  const double wallMass = constants::kWallReferenceDensity * dr * dr;
+  for (const auto& w : walls) {
+    const std::size_t i = ps.add(w.p[0], w.p[1], w.kind, kNoPhase, wallMass, constants::kWallReferenceDensity);
+    ps.body[i] = w.body;
+  }
+  return ps;
+}
+
+RunConstants makeConstants(const Scene& scene, const ParticleSet& ps) {
+  RunConstants k;
+  k.dr = scene.dr;
+  k.h = scene.h();
+  k.gamma = scene.eos.gamma;
+  k.gx = scene.gravity[0];
+  k.gz = scene.gravity[1];
+  if (scene.eos.c0) {
+    k.c0 = *scene.eos.c0;
+    return k;
+  }
+  double zmin = 1e300, zmax = -1e300;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.isFluid(i)) {
+      zmin = std::min(zmin, ps.z[i]);
+      zmax = std::max(zmax, ps.z[i]);
+    }
+  const double height = zmax >= zmin ? zmax - zmin + scene.dr : scene.dr;
+  const double g = std::hypot(k.gx, k.gz);
+  const double u = std::max(scene.eos.velocityScale.value_or(0.0), std::sqrt(2.0 * g * height));
+  k.c0 = scene.eos.soundSpeedFactor * u;
+  return k;
+}
+
+PhaseTable makePhases(const Scene& scene, const RunConstants& k) {
+  PhaseTable out;
+  for (const auto& p : scene.phases)
+    out.push_back(Phase{p.name, p.rho0, p.nu, p.rho0 * k.c0 * k.c0 / k.gamma, k.gamma, p.maxDensityDeviation});
+  return out;
+}
+
+void initialiseHydrostatic(const PhaseTable& phases, const RunConstants& k, ParticleSet& ps) {
+  const double dr = k.dr, g = std::abs(k.gz);
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.isFluid(i)) order.push_back(i);
+  auto column = [&](std::size_t i) { return static_cast<long>(std::floor(ps.x[i] / dr)); };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const long ca = column(a), cb = column(b);
+    return ca != cb ? ca < cb : ps.z[a] > ps.z[b];
+  });
+  double p = 0.0;
+  for (std::size_t n = 0; n < order.size(); ++n) {
+    const std::size_t i = order[n];
+    const double rho0 = phases[ps.phase[i]].rho0;
+    const bool continues = n > 0 && column(order[n - 1]) == column(i) && ps.z[order[n - 1]] - ps.z[i] < 1.5 * dr;
+    if (continues)
+      p += 0.5 * g * dr * (phases[ps.phase[order[n - 1]]].rho0 + rho0);
+    else
+      p = 0.5 * g * dr * rho0;
+    ps.p[i] = p;
+    ps.rho[i] = phases[ps.phase[i]].density(p);
+    ps.m[i] = ps.rho[i] * dr * dr;  // volume m/rho = dr^2: consistent with the lattice spacing
+  }
+}
+
+}  // namespace sedsph

@@ -1,0 +1,54 @@
+#pragma once
+// 2D smoothing kernels with support 2h: the cubic spline of paper eq 5 (Monaghan & Lattanzio 1985, as
+// in Shao & Lo 2003) and the Wendland C2 kernel (Wendland 1995; the DualSPHysics 2D default).
+// w(r) is W(r, h) in 1/m^2; f(r) = (dW/dr) / r in 1/m^4, so that grad_i W_ij = f(r_ij) * (r_i - r_j).
+#include <string_view>
+
+#include "core/constants.hpp"
+
+namespace sedsph {
+
+enum class KernelType { CubicSpline, WendlandC2 };
+
+class Kernel {
+ public:
+  Kernel(KernelType type, double h);
+
+  KernelType type() const { return type_; }
+  double h() const { return h_; }
+  double support() const { return constants::kSupportOverH * h_; }
+
+  double w(double r) const {
+    const double q = r * invH_;
+    if (type_ == KernelType::CubicSpline) {
+      if (q < 1.0) return alpha_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+      if (q < 2.0) return alpha_ * 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
+      return 0.0;
+    }
+    if (q >= 2.0) return 0.0;
+    const double a = 1.0 - 0.5 * q;
+    return alpha_ * a * a * a * a * (2.0 * q + 1.0);
+  }
+
+  double f(double r) const {
+    const double q = r * invH_;
+    if (type_ == KernelType::CubicSpline) {
+      if (q < 1.0) return alphaOverH2_ * (-3.0 + 2.25 * q);
+      if (q < 2.0) return alphaOverH2_ * (-0.75 * (2.0 - q) * (2.0 - q) / q);
+      return 0.0;
+    }
+    if (q >= 2.0) return 0.0;
+    const double a = 1.0 - 0.5 * q;
+    return alphaOverH2_ * (-5.0 * a * a * a);
+  }
+
+ private:
+  KernelType type_;
+  double h_, invH_, alpha_, alphaOverH2_;
+};
+
+KernelType parseKernelType(std::string_view name);  // throws std::invalid_argument
+std::string_view kernelName(KernelType type);
+inline constexpr std::string_view kKernelChoices = "cubic_spline, wendland_c2";
+
+}  // namespace sedsph

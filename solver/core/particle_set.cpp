@@ -1,0 +1,37 @@
+#include "core/particle_set.hpp"
+
+#include "core/permute.hpp"
+
+namespace sedsph {
+
+void ParticleSet::resize(std::size_t n) {
+  for (auto* v : {&x, &z, &vx, &vz, &rho, &m, &p, &mu, &ax, &az, &drho}) v->resize(n, 0.0);
+  for (auto* v : {&phase, &body, &rigid, &surface}) v->resize(n, 0);
+  kind.resize(n, Kind::Fluid);
+  id.resize(n, 0);
+  extra.resize(n);
+}
+
+std::size_t ParticleSet::add(double px, double pz, Kind k, std::uint8_t ph, double mass, double density) {
+  const std::size_t i = size();
+  resize(i + 1);
+  x[i] = px;
+  z[i] = pz;
+  kind[i] = k;
+  phase[i] = ph;
+  m[i] = mass;
+  rho[i] = density;
+  id[i] = static_cast<std::uint32_t>(i);
+  return i;
+}
+
+void ParticleSet::permute(std::span<const std::uint32_t> order) {
+  for (auto* v : {&x, &z, &vx, &vz, &rho, &m, &p, &mu, &ax, &az, &drho})
+    applyPermutation(*v, order, scratchReal_);
+  for (auto* v : {&phase, &body, &rigid, &surface}) applyPermutation(*v, order, scratchByte_);
+  applyPermutation(kind, order, scratchKind_);
+  applyPermutation(id, order, scratchId_);
+  extra.permute(order);
+}
+
+}  // namespace sedsph

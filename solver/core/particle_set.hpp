@@ -1,0 +1,53 @@
+#pragma once
+// Particles as a structure of arrays (2D, vertical axis z). Every array has one entry per particle;
+// permute() reorders all of them together (cell sorting), so no index can go stale.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "core/field_registry.hpp"
+
+namespace sedsph {
+
+enum class Kind : std::uint8_t { Fluid = 0, Wall = 1, Dummy = 2, Buffer = 3 };
+inline constexpr std::array<std::string_view, 4> kKindNames = {"fluid", "wall", "dummy", "buffer"};
+
+/// Phase index of boundary particles (walls, dummies, gates), written as -1.
+inline constexpr std::uint8_t kNoPhase = 255;
+
+struct ParticleSet {
+  // State (SI units): position m, velocity m/s, density kg/m^3, mass kg (per unit depth).
+  std::vector<double> x, z, vx, vz, rho, m;
+  // Closures: pressure Pa, dynamic viscosity Pa s (phase value, or a rheology's mu_eff).
+  std::vector<double> p, mu;
+  // Rates filled by the force effects: acceleration m/s^2, density rate kg/m^3/s.
+  std::vector<double> ax, az, drho;
+  std::vector<std::uint8_t> phase;    // index into the scene's phases; kNoPhase for boundaries
+  std::vector<Kind> kind;
+  std::vector<std::uint8_t> body;     // 0 = fixed boundary or fluid; k > 0 = moving wall body k
+  std::vector<std::uint8_t> rigid;    // 1 = rigid part of the sediment (paper sec 4): shear forces only
+  std::vector<std::uint8_t> surface;  // 1 = free-surface particle (paper eq 21)
+  std::vector<std::uint32_t> id;      // stable id, survives sorting and recycling
+  FieldRegistry extra;
+
+  std::size_t size() const { return x.size(); }
+  bool isFluid(std::size_t i) const { return kind[i] == Kind::Fluid; }
+  /// Wall and dummy particles (fixed or moving walls); fluid and buffer particles carry a phase.
+  bool isBoundary(std::size_t i) const { return kind[i] == Kind::Wall || kind[i] == Kind::Dummy; }
+
+  void resize(std::size_t n);
+  /// Appends one particle with zero velocity and rates; returns its index.
+  std::size_t add(double px, double pz, Kind k, std::uint8_t ph, double mass, double density);
+  /// Reorders every array: new[k] = old[order[k]].
+  void permute(std::span<const std::uint32_t> order);
+
+ private:
+  std::vector<double> scratchReal_;
+  std::vector<std::uint8_t> scratchByte_;
+  std::vector<Kind> scratchKind_;
+  std::vector<std::uint32_t> scratchId_;
+};
+
+}  // namespace sedsph

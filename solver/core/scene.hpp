@@ -1,0 +1,93 @@
+#pragma once
+// The typed scene model: everything a run needs, read and checked from a scene file by
+// io/scene_reader. Effects read their own parameters from `params` of their EffectSpec.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "core/kernel.hpp"
+#include "io/params.hpp"
+
+namespace sedsph {
+
+struct PhaseSpec {
+  std::string name;
+  double rho0 = 1000.0;  // reference density, kg/m^3
+  double nu = 0.0;       // kinematic viscosity, m^2/s (rheology effects may override mu per particle)
+  double maxDensityDeviation = 0.3;  // watchdog bound on |rho/rho0 - 1|
+  Params params;         // the [phases.NAME] table; rheology effects read their keys from it
+};
+
+struct FillSpec {
+  std::string name;
+  std::uint8_t phase = 0;
+  Region region;
+};
+
+struct WallSpec {
+  std::string name;
+  std::vector<Vec2> polyline;  // the wall surface; particles are placed behind it
+  std::optional<Box> box;      // or a solid block of wall particles (a gate)
+  bool fluidOnLeft = true;     // fluid side of the polyline, looking along its direction
+  int layers = 3;              // wall line + dummy lines (paper section 6)
+};
+
+struct EffectSpec {
+  std::string name;
+  Params params;
+};
+
+struct EosSpec {
+  double gamma = 7.0;
+  std::optional<double> c0;             // m/s; else factor x velocity scale
+  double soundSpeedFactor = 10.0;
+  std::optional<double> velocityScale;  // m/s; else sqrt(2 g H) of the initial fluid
+};
+
+struct TimeSpec {
+  double end = 1.0;                // s
+  double cfl = 0.25;
+  double viscousFactor = 0.125;
+  double forceFactor = 0.25;
+  std::optional<double> fixedDt;   // s; variable dt when absent
+  double outputInterval = 0.01;    // s
+  int sortInterval = 10;           // steps between particle reordering by cell
+};
+
+enum class InitialPressure { Hydrostatic, Zero };
+
+struct OutputSpec {
+  std::vector<std::string> fields;
+  bool float64 = false;
+  int compressionLevel = 1;   // zlib level, 1..9
+  int checkpointsKept = 2;
+};
+
+struct Scene {
+  std::string path;      // the scene file
+  std::string caseName;  // [case] name, default: the case directory name
+  std::string title;
+  double dr = 0.01;      // m
+  double hOverDr = 1.2;
+  KernelType kernel = KernelType::CubicSpline;
+  Vec2 gravity{0.0, -9.81};  // m/s^2
+  EosSpec eos;
+  InitialPressure initialPressure = InitialPressure::Hydrostatic;
+  std::vector<PhaseSpec> phases;
+  std::vector<FillSpec> fills;
+  std::vector<WallSpec> walls;
+  std::vector<EffectSpec> effects;
+  TimeSpec time;
+  OutputSpec output;
+  Params root;
+
+  double h() const { return hOverDr * dr; }
+  /// Index of a phase by name, or -1.
+  int phaseIndex(const std::string& name) const;
+  std::string phaseList() const;  // "water, sediment"
+  const WallSpec* wall(const std::string& name) const;
+};
+
+}  // namespace sedsph

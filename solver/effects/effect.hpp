@@ -1,0 +1,64 @@
+#pragma once
+// One interface for every physical effect. A scene lists its effects by name; only those are built
+// and run. Effects keep no per-particle state outside the ParticleSet (they register fields in
+// ParticleSet::extra), so sorting and recycling cannot desynchronise them.
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/kernel.hpp"
+#include "core/neighbours.hpp"
+#include "core/particle_set.hpp"
+#include "core/phase.hpp"
+
+namespace sedsph {
+
+/// When an effect runs within one force evaluation, in this order:
+/// Kinematics (prescribed motion) -> neighbour search -> Closure (rho -> p, mu_eff, flags) ->
+/// Boundary (wall pressure and velocity from the fluid) -> Force (accelerations, density rate).
+/// PostStep effects run once after each full step (inflow, outflow, events).
+enum class Stage { Kinematics, Closure, Boundary, Force, PostStep };
+
+/// Everything an effect may read or write during one evaluation.
+struct StepContext {
+  ParticleSet& ps;
+  const Neighbours& nb;
+  const Kernel& kernel;
+  const PhaseTable& phases;
+  const RunConstants& k;
+  double t;   // time of the state being evaluated, s
+  double dt;  // the step being taken, s (0 before the first step is chosen)
+};
+
+struct TimeStepLimit {
+  double dt;                   // s
+  std::string_view criterion;  // "cfl", "viscous", "force", ...
+};
+
+/// Numbers an effect adds to the run summary: values (e.g. mass entered, kg) and events (named
+/// times in s, e.g. "overtopping_start").
+struct EffectReport {
+  std::vector<std::pair<std::string, double>> values;
+  std::vector<std::pair<std::string, double>> events;
+};
+
+class Effect {
+ public:
+  virtual ~Effect() = default;
+  virtual std::string_view name() const = 0;
+  virtual Stage stage() const = 0;
+  /// Registers the per-particle fields the effect owns (called once, before the run).
+  virtual void declareFields(FieldRegistry&) {}
+  virtual void apply(StepContext& ctx) = 0;
+  /// The largest stable step this effect allows for the current state, if it limits it.
+  virtual std::optional<TimeStepLimit> maxDt(const StepContext&) const { return std::nullopt; }
+  /// State that must survive a restart (clocks, counters). Binary, written by io/checkpoint.
+  virtual void save(std::ostream&) const {}
+  virtual void load(std::istream&) {}
+  virtual void report(EffectReport&) const {}
+};
+
+}  // namespace sedsph

@@ -1,0 +1,53 @@
+#include "effects/registry.hpp"
+
+namespace sedsph {
+
+const std::vector<EffectInfo>& effectCatalogue() {
+  static const std::vector<EffectInfo> catalogue = {
+      {"gate", "a wall body moved at constant velocity (the dam-break gate)", makeGate},
+      {"tait_eos", "pressure from density, Tait equation (paper eq 20)", makeTaitEos},
+      {"kernel_correction", "kernel gradient correction of the pressure term (Bonet & Lok 1999)",
+       makeKernelCorrection},
+      {"free_surface", "free-surface flag, number-density form of paper eq 21", makeFreeSurface},
+      {"wall_boundary", "wall and dummy particles: extrapolated pressure, no-slip (Adami et al. 2012)",
+       makeWallBoundary},
+      {"gravity", "body force g on fluid particles", makeGravity},
+      {"pressure_gradient", "pressure term of paper eq 7 across phases", makePressureGradient},
+      {"laminar_viscosity", "laminar viscous term of paper eq 7 across phases", makeLaminarViscosity},
+      {"artificial_viscosity", "Monaghan (1992) artificial viscosity, a numerical dissipation",
+       makeArtificialViscosity},
+      {"continuity", "density rate, paper eq 6 in volume form", makeContinuity},
+      {"density_diffusion", "delta-SPH density diffusion between same-phase pairs", makeDensityDiffusion},
+  };
+  return catalogue;
+}
+
+std::string effectNames() {
+  std::string out;
+  for (const auto& e : effectCatalogue()) out += (out.empty() ? "" : ", ") + std::string(e.name);
+  return out;
+}
+
+std::vector<std::unique_ptr<Effect>> buildEffects(const Scene& scene, const PhaseTable& phases,
+                                                  const RunConstants& k) {
+  for (const auto& spec : scene.effects) {
+    bool known = false;
+    for (const auto& e : effectCatalogue()) known = known || e.name == spec.name;
+    if (!known)
+      throw SceneError(spec.params.where() + ": unknown effect '" + spec.name + "'; valid: " + effectNames());
+  }
+  std::vector<std::unique_ptr<Effect>> out;
+  for (const auto& info : effectCatalogue()) {
+    for (const auto& spec : scene.effects) {
+      if (spec.name != info.name) continue;
+      // Built even when disabled, so that its parameters are still checked.
+      const bool enabled = spec.params.boolean("enabled", true);
+      auto effect = info.make(EffectBuild{scene, spec.params, phases, k});
+      spec.params.finish();
+      if (enabled) out.push_back(std::move(effect));
+    }
+  }
+  return out;
+}
+
+}  // namespace sedsph

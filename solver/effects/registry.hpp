@@ -1,0 +1,48 @@
+#pragma once
+// The one explicit list of effects. A scene chooses effects by name ([effects.NAME]); an unknown name
+// fails listing the valid ones. Effects run in catalogue order within their stage, whatever the
+// order of the scene file, so a scene cannot get the closure-before-force order wrong.
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "core/scene.hpp"
+#include "effects/effect.hpp"
+
+namespace sedsph {
+
+struct EffectBuild {
+  const Scene& scene;
+  const Params& params;  // the effect's [effects.NAME] table
+  const PhaseTable& phases;
+  const RunConstants& k;
+};
+
+struct EffectInfo {
+  std::string_view name;
+  std::string_view summary;
+  std::unique_ptr<Effect> (*make)(const EffectBuild&);
+};
+
+const std::vector<EffectInfo>& effectCatalogue();
+std::string effectNames();  // "tait_eos, continuity, ..."
+
+/// Builds the effects a scene lists (skipping those with `enabled = false`), in catalogue order.
+/// Throws SceneError for unknown names, bad parameters and unknown keys.
+std::vector<std::unique_ptr<Effect>> buildEffects(const Scene& scene, const PhaseTable& phases,
+                                                  const RunConstants& k);
+
+// Factories, one per effect file.
+std::unique_ptr<Effect> makeGate(const EffectBuild&);
+std::unique_ptr<Effect> makeTaitEos(const EffectBuild&);
+std::unique_ptr<Effect> makeFreeSurface(const EffectBuild&);
+std::unique_ptr<Effect> makeKernelCorrection(const EffectBuild&);
+std::unique_ptr<Effect> makeWallBoundary(const EffectBuild&);
+std::unique_ptr<Effect> makeGravity(const EffectBuild&);
+std::unique_ptr<Effect> makePressureGradient(const EffectBuild&);
+std::unique_ptr<Effect> makeLaminarViscosity(const EffectBuild&);
+std::unique_ptr<Effect> makeArtificialViscosity(const EffectBuild&);
+std::unique_ptr<Effect> makeContinuity(const EffectBuild&);
+std::unique_ptr<Effect> makeDensityDiffusion(const EffectBuild&);
+
+}  // namespace sedsph

@@ -1,0 +1,64 @@
+#include "integrate/predictor_corrector.hpp"
+
+namespace sedsph {
+
+void PredictorCorrector::saveStart(const ParticleSet& ps) {
+  x0_ = ps.x;
+  z0_ = ps.z;
+  vx0_ = ps.vx;
+  vz0_ = ps.vz;
+  rho0_ = ps.rho;
+}
+
+void PredictorCorrector::restoreStart(ParticleSet& ps) const {
+  ps.x = x0_;
+  ps.z = z0_;
+  ps.vx = vx0_;
+  ps.vz = vz0_;
+  ps.rho = rho0_;
+}
+
+TimeStepLimit PredictorCorrector::step(Simulation& sim, double t, double maxDt, bool sort, bool evaluated) {
+  ParticleSet& ps = sim.particles();
+  // Rates are evaluated after any reordering, so that a restarted run (which loads the unsorted state)
+  // sums every neighbour list in the same order as the uninterrupted one.
+  if (sort) sim.sortByCell();
+  if (sort || !evaluated) sim.evaluate(t, 0.0);
+  TimeStepLimit lim = sim.chooseDt(t);
+  if (lim.dt >= maxDt) lim = {maxDt, "output"};
+  const double dt = lim.dt, half = 0.5 * dt;
+  saveStart(ps);
+  const auto n = static_cast<std::ptrdiff_t>(ps.size());
+
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    ps.x[i] += half * ps.vx[i];
+    ps.z[i] += half * ps.vz[i];
+    if (ps.isBoundary(static_cast<std::size_t>(i))) continue;
+    ps.vx[i] += half * ps.ax[i];
+    ps.vz[i] += half * ps.az[i];
+    ps.rho[i] += half * ps.drho[i];
+  }
+
+  sim.evaluate(t + half, dt);
+
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (ps.isBoundary(static_cast<std::size_t>(i))) {  // kinematic: velocity set for t + dt/2
+      ps.x[i] = x0_[i] + dt * ps.vx[i];
+      ps.z[i] = z0_[i] + dt * ps.vz[i];
+      continue;
+    }
+    const double vx1 = vx0_[i] + dt * ps.ax[i], vz1 = vz0_[i] + dt * ps.az[i];
+    ps.x[i] = x0_[i] + half * (vx0_[i] + vx1);
+    ps.z[i] = z0_[i] + half * (vz0_[i] + vz1);
+    ps.vx[i] = vx1;
+    ps.vz[i] = vz1;
+    ps.rho[i] = rho0_[i] + dt * ps.drho[i];
+  }
+
+  sim.postStep(t + dt, dt);
+  return lim;
+}
+
+}  // namespace sedsph

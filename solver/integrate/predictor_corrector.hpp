@@ -1,0 +1,29 @@
+#pragma once
+// The one place that advances time: the predictor-corrector of paper eqs 12-15 in Monaghan's (1989)
+// midpoint form (METHOD.md B-extra 2), two force evaluations per step:
+//   predict  u^{n+1/2} = u^n + dt/2 a^n,   rho^{n+1/2} = rho^n + dt/2 D^n,   r^{n+1/2} = r^n + dt/2 u^n
+//   correct  u^{n+1} = u^n + dt a^{n+1/2}, rho^{n+1} = rho^n + dt D^{n+1/2},  r^{n+1} = r^n + dt (u^n + u^{n+1})/2
+// The position update is paper eq 13. Rigid sediment takes the same path with only its shear
+// acceleration (eqs 16-17), because pressure and gravity skip it. Wall bodies move kinematically with
+// the velocity their motion effect sets.
+#include <vector>
+
+#include "core/simulation.hpp"
+
+namespace sedsph {
+
+class PredictorCorrector {
+ public:
+  /// One step from time t, no longer than `maxDt` (the time left to the next output). Particles are
+  /// reordered by cell first when `sort` is set. `evaluated` says the rates of the current state are
+  /// already known (the runner evaluated them for an output frame). Returns the step and its limiter.
+  TimeStepLimit step(Simulation& sim, double t, double maxDt, bool sort, bool evaluated);
+  /// Puts back the state at the start of the last step (for the watchdog's diagnosis).
+  void restoreStart(ParticleSet& ps) const;
+
+ private:
+  void saveStart(const ParticleSet& ps);
+  std::vector<double> x0_, z0_, vx0_, vz0_, rho0_;
+};
+
+}  // namespace sedsph

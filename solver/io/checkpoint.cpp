@@ -1,0 +1,194 @@
+#include "io/checkpoint.hpp"
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/vtu_writer.hpp"
+
+namespace sedsph {
+
+namespace {
+
+constexpr char kMagic[8] = {'S', 'E', 'D', 'S', 'P', 'H', 'C', 'K'};
+constexpr std::uint32_t kVersion = 1;
+constexpr char kEnd[4] = {'E', 'N', 'D', '!'};
+
+class Out {
+ public:
+  explicit Out(std::ostream& os) : os_(os) {}
+  template <class T>
+  void pod(const T& v) { os_.write(reinterpret_cast<const char*>(&v), sizeof(T)); }
+  void str(const std::string& s) {
+    pod<std::uint64_t>(s.size());
+    os_.write(s.data(), static_cast<std::streamsize>(s.size()));
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    pod<std::uint64_t>(v.size());
+    os_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+  }
+
+ private:
+  std::ostream& os_;
+};
+
+class In {
+ public:
+  In(std::istream& is, std::string path) : is_(is), path_(std::move(path)) {}
+  template <class T>
+  T pod() {
+    T v{};
+    is_.read(reinterpret_cast<char*>(&v), sizeof(T));
+    check();
+    return v;
+  }
+  std::string str() {
+    const auto n = pod<std::uint64_t>();
+    if (n > (1ULL << 32)) fail("implausible string length");
+    std::string s(n, '\0');
+    is_.read(s.data(), static_cast<std::streamsize>(n));
+    check();
+    return s;
+  }
+  template <class T>
+  void vec(std::vector<T>& v, std::size_t expected) {
+    const auto n = pod<std::uint64_t>();
+    if (n != expected) fail("array length " + std::to_string(n) + ", expected " + std::to_string(expected));
+    v.resize(n);
+    is_.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+    check();
+  }
+  [[noreturn]] void fail(const std::string& why) const { throw std::runtime_error(path_ + ": damaged checkpoint (" + why + ")"); }
+
+ private:
+  void check() const {
+    if (!is_) fail("truncated");
+  }
+  std::istream& is_;
+  std::string path_;
+};
+
+}  // namespace
+
+void writeCheckpoint(const std::string& path, const Simulation& sim, const RunState& st) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream os(tmp, std::ios::binary);
+    Out o(os);
+    os.write(kMagic, sizeof kMagic);
+    o.pod(kVersion);
+    o.str(sim.scene().root.dump());
+    o.pod(st.time);
+    o.pod(st.step);
+    o.pod(st.frame);
+    o.pod(st.nextOutput);
+    o.pod(st.wallSeconds);
+    o.pod<std::uint64_t>(st.limiterCounts.size());
+    for (const auto& [k, v] : st.limiterCounts) {
+      o.str(k);
+      o.pod(v);
+    }
+    o.pod<std::uint64_t>(st.frames.size());
+    for (const auto& e : st.frames) {
+      o.pod(e.time);
+      o.str(e.file);
+    }
+    o.vec(st.rhoRatioMin);
+    o.vec(st.rhoRatioMax);
+    o.vec(st.massStart);
+    const ParticleSet& ps = sim.particles();
+    o.pod<std::uint64_t>(ps.size());
+    for (const auto* v : {&ps.x, &ps.z, &ps.vx, &ps.vz, &ps.rho, &ps.m, &ps.p, &ps.mu}) o.vec(*v);
+    for (const auto* v : {&ps.phase, &ps.body, &ps.rigid, &ps.surface}) o.vec(*v);
+    o.vec(ps.kind);
+    o.vec(ps.id);
+    o.pod<std::uint64_t>(ps.extra.fields().size());
+    for (const auto& f : ps.extra.fields()) {
+      o.str(f.name);
+      o.vec(f.values);
+    }
+    o.pod<std::uint64_t>(sim.effects().size());
+    for (const auto& e : sim.effects()) {
+      std::ostringstream blob;
+      e->save(blob);
+      o.str(std::string(e->name()));
+      o.str(blob.str());
+    }
+    os.write(kEnd, sizeof kEnd);
+    if (!os.flush()) throw std::runtime_error("cannot write checkpoint " + tmp);
+  }
+  commitFile(tmp, path);
+}
+
+RunState readCheckpoint(const std::string& path, Simulation& sim) {
+  std::ifstream is(path, std::ios::binary);
+  if (!is) throw std::runtime_error(path + ": cannot open checkpoint");
+  In in(is, path);
+  char magic[sizeof kMagic];
+  is.read(magic, sizeof magic);
+  if (!is || std::memcmp(magic, kMagic, sizeof kMagic) != 0) in.fail("not a sedsph checkpoint");
+  if (in.pod<std::uint32_t>() != kVersion) in.fail("written by another version");
+  if (in.str() != sim.scene().root.dump())
+    throw std::runtime_error(path + ": the scene has changed since this checkpoint was written; restart needs the "
+                             "same scene (use --end to run further)");
+  RunState st;
+  st.time = in.pod<double>();
+  st.step = in.pod<long>();
+  st.frame = in.pod<long>();
+  st.nextOutput = in.pod<double>();
+  st.wallSeconds = in.pod<double>();
+  for (auto n = in.pod<std::uint64_t>(); n > 0; --n) {
+    std::string k = in.str();
+    st.limiterCounts[k] = in.pod<long>();
+  }
+  for (auto n = in.pod<std::uint64_t>(); n > 0; --n) {
+    const double t = in.pod<double>();
+    st.frames.push_back({t, in.str()});
+  }
+  const std::size_t nPhases = sim.phases().size();
+  in.vec(st.rhoRatioMin, nPhases);
+  in.vec(st.rhoRatioMax, nPhases);
+  in.vec(st.massStart, nPhases);
+  ParticleSet& ps = sim.particles();
+  const auto n = in.pod<std::uint64_t>();
+  ps.resize(n);
+  for (auto* v : {&ps.x, &ps.z, &ps.vx, &ps.vz, &ps.rho, &ps.m, &ps.p, &ps.mu}) in.vec(*v, n);
+  for (auto* v : {&ps.phase, &ps.body, &ps.rigid, &ps.surface}) in.vec(*v, n);
+  in.vec(ps.kind, n);
+  in.vec(ps.id, n);
+  for (auto nf = in.pod<std::uint64_t>(); nf > 0; --nf) {
+    const std::string name = in.str();
+    std::vector<double>* f = ps.extra.find(name);
+    if (!f) in.fail("field '" + name + "' that no effect of this scene declares");
+    in.vec(*f, n);
+  }
+  const auto ne = in.pod<std::uint64_t>();
+  if (ne != sim.effects().size()) in.fail("different effect list");
+  for (const auto& e : sim.effects()) {
+    if (in.str() != e->name()) in.fail("different effect list");
+    std::istringstream blob(in.str());
+    e->load(blob);
+  }
+  char end[sizeof kEnd];
+  is.read(end, sizeof end);
+  if (!is || std::memcmp(end, kEnd, sizeof kEnd) != 0) in.fail("missing end marker");
+  return st;
+}
+
+std::string latestCheckpoint(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::string best;
+  if (!fs::is_directory(dir, ec)) return best;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("ckpt_", 0) == 0 && e.path().extension() == ".bin" && (best.empty() || e.path().string() > best))
+      best = e.path().string();
+  }
+  return best;
+}
+
+}  // namespace sedsph

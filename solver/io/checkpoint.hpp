@@ -1,0 +1,35 @@
+#pragma once
+// Restart files: everything needed to continue a run and produce the same bytes as an uninterrupted
+// one: every particle array (effect fields included), time and counters, the frames written so far and
+// each effect's own state (inflow clocks, recycling pools). Binary, little-endian, versioned; written
+// to a temporary name and renamed, so a checkpoint on disk is always whole.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/simulation.hpp"
+#include "io/pvd_series.hpp"
+
+namespace sedsph {
+
+struct RunState {
+  double time = 0.0;         // s
+  long step = 0;
+  long frame = 0;            // index of the next frame to write
+  double nextOutput = 0.0;   // s
+  double wallSeconds = 0.0;  // spent before this session
+  std::map<std::string, long> limiterCounts;
+  std::vector<PvdSeries::Entry> frames;
+  // Per-phase statistics over the whole run (summary.json): rho/rho0 extremes, mass at the start.
+  std::vector<double> rhoRatioMin, rhoRatioMax, massStart;
+};
+
+void writeCheckpoint(const std::string& path, const Simulation& sim, const RunState& state);
+/// Restores particles and effect states into `sim` (built from the same scene) and returns the run
+/// state. Throws std::runtime_error if the file is damaged or belongs to another scene.
+RunState readCheckpoint(const std::string& path, Simulation& sim);
+
+/// The newest complete checkpoint in `dir` ("" if none).
+std::string latestCheckpoint(const std::string& dir);
+
+}  // namespace sedsph

@@ -1,0 +1,206 @@
+#include "io/scene_reader.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include "core/constants.hpp"
+
+namespace sedsph {
+
+namespace {
+
+std::string numberText(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+Box readBox(const Params& t, std::string_view key) {
+  const Params b = t.table(key);
+  Box box{b.vec2("min"), b.vec2("max")};
+  b.finish();
+  if (!(box.min[0] < box.max[0] && box.min[1] < box.max[1]))
+    t.fail(key, "needs min < max in both x and z (zero or negative size)");
+  return box;
+}
+
+Region readRegion(const Params& t) {
+  Region r;
+  const bool hasBox = t.has("box"), hasPolygon = t.has("polygon");
+  if (hasBox == hasPolygon) t.fail("needs exactly one of 'box' or 'polygon'");
+  if (hasBox) {
+    r.box = readBox(t, "box");
+    return r;
+  }
+  r.polygon = t.points("polygon");
+  if (r.polygon.size() < 3) t.fail("polygon", "needs at least 3 points");
+  if (auto e = selfIntersection(r.polygon, true))
+    t.fail("polygon", "edges " + std::to_string((*e)[0] + 1) + " and " + std::to_string((*e)[1] + 1) +
+                          " intersect: the polygon must be simple (not self-intersecting)");
+  const Box b = r.bounds();
+  if (!(b.min[0] < b.max[0] && b.min[1] < b.max[1])) t.fail("polygon", "has zero area");
+  return r;
+}
+
+void readResolution(const Params& root, Scene& s) {
+  const Params r = root.table("resolution");
+  s.dr = r.positive("dr");
+  s.hOverDr = r.positive("h_over_dr", constants::kPaperHOverDr);
+  const std::string k = r.choice("kernel", {"cubic_spline", "wendland_c2"}, "cubic_spline");
+  s.kernel = parseKernelType(k);
+  r.finish();
+}
+
+void readPhases(const Params& root, Scene& s) {
+  const Params phases = root.table("phases");
+  for (auto& [name, t] : phases.tables()) {
+    PhaseSpec p;
+    p.name = name;
+    p.rho0 = t.positive("rho0");
+    const bool hasNu = t.has("nu"), hasMu = t.has("mu");
+    if (hasNu && hasMu) t.fail("give either 'nu' (m^2/s) or 'mu' (Pa s), not both");
+    if (!hasNu && !hasMu) t.fail("missing viscosity: give 'nu' (kinematic, m^2/s) or 'mu' (dynamic, Pa s)");
+    p.nu = hasNu ? t.number("nu") : t.number("mu") / p.rho0;
+    if (p.nu < 0.0) t.fail(hasNu ? "nu" : "mu", "must be >= 0");
+    p.maxDensityDeviation = t.positive("max_density_deviation", constants::kMaxDensityDeviation);
+    p.params = t;
+    s.phases.push_back(std::move(p));
+  }
+  if (s.phases.empty()) phases.fail("defines no phase");
+  if (s.phases.size() > 32) phases.fail("more than 32 phases");
+}
+
+void readFills(const Params& root, Scene& s) {
+  const Params fills = root.table("fill");
+  for (auto& [name, t] : fills.tables()) {
+    FillSpec f;
+    f.name = name;
+    const std::string phase = t.string("phase");
+    const int idx = s.phaseIndex(phase);
+    if (idx < 0) t.fail("phase", "phase '" + phase + "' is not defined; phases: " + s.phaseList());
+    f.phase = static_cast<std::uint8_t>(idx);
+    f.region = readRegion(t);
+    t.finish();
+    s.fills.push_back(std::move(f));
+  }
+}
+
+void readWalls(const Params& root, Scene& s) {
+  auto walls = root.optionalTable("wall");
+  if (!walls) return;
+  for (auto& [name, t] : walls->tables()) {
+    WallSpec w;
+    w.name = name;
+    const bool hasLine = t.has("polyline"), hasBox = t.has("box");
+    if (hasLine == hasBox) t.fail("needs exactly one of 'polyline' (a wall surface) or 'box' (a solid block)");
+    if (hasBox) {
+      w.box = readBox(t, "box");
+    } else {
+      w.polyline = t.points("polyline");
+      if (w.polyline.size() < 2) t.fail("polyline", "needs at least 2 points");
+      for (std::size_t k = 0; k + 1 < w.polyline.size(); ++k)
+        if (w.polyline[k] == w.polyline[k + 1]) t.fail("polyline", "repeats point " + std::to_string(k + 1));
+      if (auto e = selfIntersection(w.polyline, false))
+        t.fail("polyline", "segments " + std::to_string((*e)[0] + 1) + " and " + std::to_string((*e)[1] + 1) +
+                               " intersect");
+      w.fluidOnLeft = t.choice("fluid_side", {"left", "right"}, "left") == "left";
+      w.layers = static_cast<int>(t.integer("layers", constants::kWallLayers));
+      if (w.layers < 1) t.fail("layers", "must be >= 1");
+    }
+    t.finish();
+    s.walls.push_back(std::move(w));
+  }
+}
+
+void readTime(const Params& root, Scene& s) {
+  const Params t = root.table("time");
+  s.time.end = t.positive("end");
+  s.time.cfl = t.positive("cfl", constants::kCflFactor);
+  s.time.viscousFactor = t.positive("viscous_factor", constants::kViscousDtFactor);
+  s.time.forceFactor = t.positive("force_factor", constants::kForceDtFactor);
+  if (t.has("dt")) s.time.fixedDt = t.positive("dt");
+  s.time.outputInterval = t.positive("output_interval");
+  s.time.sortInterval = static_cast<int>(t.integer("sort_interval", 10));
+  if (s.time.sortInterval < 1) t.fail("sort_interval", "must be >= 1 (steps)");
+  t.finish();
+}
+
+void readOutput(const Params& root, Scene& s) {
+  s.output.fields = {"velocity", "pressure", "density", "phase", "id", "kind", "free_surface"};
+  auto o = root.optionalTable("output");
+  if (!o) return;
+  if (o->has("fields")) s.output.fields = o->strings("fields");
+  s.output.float64 = o->choice("precision", {"float32", "float64"}, "float32") == "float64";
+  s.output.compressionLevel = static_cast<int>(o->integer("compression_level", 1));
+  if (s.output.compressionLevel < 1 || s.output.compressionLevel > 9)
+    o->fail("compression_level", "must be 1..9 (zlib level)");
+  s.output.checkpointsKept = static_cast<int>(o->integer("checkpoints_kept", 2));
+  if (s.output.checkpointsKept < 1) o->fail("checkpoints_kept", "must be >= 1");
+  o->finish();
+}
+
+}  // namespace
+
+int Scene::phaseIndex(const std::string& name) const {
+  for (std::size_t k = 0; k < phases.size(); ++k)
+    if (phases[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+std::string Scene::phaseList() const {
+  std::string out;
+  for (const auto& p : phases) out += (out.empty() ? "" : ", ") + p.name;
+  return out;
+}
+
+const WallSpec* Scene::wall(const std::string& name) const {
+  for (const auto& w : walls)
+    if (w.name == name) return &w;
+  return nullptr;
+}
+
+Scene sceneFromParams(const Params& root) {
+  Scene s;
+  s.root = root;
+  s.path = root.path();
+  s.caseName = std::filesystem::path(s.path).parent_path().filename().string();
+  if (auto c = root.optionalTable("case")) {
+    s.caseName = c->string("name", s.caseName);
+    s.title = c->string("title", "");
+    c->string("description", "");
+    c->finish();
+  }
+  readResolution(root, s);
+  if (auto env = root.optionalTable("environment")) {
+    s.gravity = env->optionalVec2("gravity").value_or(s.gravity);
+    env->finish();
+  }
+  if (auto eos = root.optionalTable("eos")) {
+    s.eos.gamma = eos->positive("gamma", constants::kTaitGamma);
+    if (eos->has("c0")) s.eos.c0 = eos->positive("c0");
+    s.eos.soundSpeedFactor = eos->positive("sound_speed_factor", constants::kSoundSpeedFactor);
+    if (eos->has("velocity_scale")) s.eos.velocityScale = eos->positive("velocity_scale");
+    eos->finish();
+  }
+  if (auto init = root.optionalTable("initial")) {
+    s.initialPressure = init->choice("pressure", {"hydrostatic", "zero"}, "hydrostatic") == "hydrostatic"
+                            ? InitialPressure::Hydrostatic
+                            : InitialPressure::Zero;
+    init->finish();
+  }
+  readPhases(root, s);
+  readFills(root, s);
+  readWalls(root, s);
+  readTime(root, s);
+  readOutput(root, s);
+  if (const double o = s.time.outputInterval; o > s.time.end)
+    root.table("time").fail("output_interval", "(" + numberText(o) + " s) is longer than end (" +
+                                                    numberText(s.time.end) + " s)");
+  for (auto& [name, t] : root.table("effects").tables()) s.effects.push_back({name, t});
+  root.finish();
+  return s;
+}
+
+Scene readScene(const std::string& path) { return sceneFromParams(Params::parseFile(path)); }
+
+}  // namespace sedsph

@@ -1,0 +1,276 @@
+#include "run/runner.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "core/watchdog.hpp"
+#include "integrate/predictor_corrector.hpp"
+#include "io/checkpoint.hpp"
+#include "io/scene_reader.hpp"
+#include "io/vtu_writer.hpp"
+#include "run/run_log.hpp"
+#include "run/summary.hpp"
+
+namespace sedsph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+/// Output times closer than this fraction of an interval count as reached (round-off of t += dt).
+constexpr double kTimeEps = 1e-9;
+
+std::string frameName(long k) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "frames/frame_%06ld.vtu", k);
+  return buf;
+}
+
+std::string checkpointName(long step) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "ckpt_%012ld.bin", step);
+  return buf;
+}
+
+class Runner {
+ public:
+  Runner(const RunOptions& opt, Simulation& sim, std::string dir)
+      : opt_(opt), sim_(sim), dir_(std::move(dir)), watchdog_(sim), pvd_(dir_ + "/particles.pvd"),
+        threads_(omp_get_max_threads()) {}
+
+  void startFresh() {
+    fs::create_directories(dir_ + "/frames");
+    fs::create_directories(dir_ + "/checkpoint");
+    writeFileAtomically(dir_ + "/scene.toml", sim_.scene().root.dump());
+    log_.setQuiet(opt_.quiet);
+    log_.open(dir_ + "/log.txt", false);
+    startStats(sim_, st_);
+    describeRun();
+    sim_.evaluate(0.0, 0.0);
+    writeOutput();
+  }
+
+  void resume() {
+    const std::string ckpt = latestCheckpoint(dir_ + "/checkpoint");
+    if (ckpt.empty()) throw std::runtime_error(dir_ + ": no complete checkpoint to restart from");
+    st_ = readCheckpoint(ckpt, sim_);
+    pvd_.entries() = st_.frames;
+    log_.setQuiet(opt_.quiet);
+    log_.open(dir_ + "/log.txt", true);
+    log_.line("restart from " + ckpt + " at t = " + std::to_string(st_.time) + " s, step " + std::to_string(st_.step));
+    describeRun();
+    evaluated_ = false;
+  }
+
+  int run() {
+    const TimeSpec& ts = sim_.scene().time;
+    Progress progress(st_.time, ts.end, opt_.progressSeconds);
+    TimeStepLimit lim{0.0, "-"};
+    while (st_.time < ts.end * (1.0 - kTimeEps)) {
+      const double target = std::min(st_.nextOutput, ts.end);
+      const double tStart = st_.time;
+      try {
+        lim = pc_.step(sim_, tStart, target - tStart, st_.step % ts.sortInterval == 0, evaluated_);
+      } catch (const std::runtime_error& e) {  // e.g. the cell list met a non-finite position
+        return fail(tStart, lim.dt, e.what());
+      }
+      evaluated_ = false;
+      st_.time = lim.criterion == std::string_view("output") ? target : tStart + lim.dt;
+      ++st_.step;
+      ++st_.limiterCounts[std::string(lim.criterion)];
+      sampleStats(sim_, st_);
+      if (watchdog_.check(sim_)) return fail(tStart, lim.dt, "");
+      if (auto line = progress.update(st_.time, st_.step, lim.dt, lim.criterion); !line.empty()) log_.line(line);
+      if (st_.time >= target * (1.0 - kTimeEps) - kTimeEps * ts.outputInterval) {
+        sim_.evaluate(st_.time, 0.0);  // closure fields of the state written; reused by the next step
+        evaluated_ = true;
+        writeOutput();
+      }
+    }
+    writeSummary("complete");
+    reportTimings();
+    log_.line("done: " + std::to_string(st_.step) + " steps, " + std::to_string(st_.frames.size()) +
+              " frames; open in ParaView: paraview " + dir_ + "/particles.pvd");
+    return kExitOk;
+  }
+
+ private:
+  double wallSeconds() const { return st_.wallSeconds + std::chrono::duration<double>(Clock::now() - t0_).count(); }
+
+  void describeRun() {
+    const Scene& s = sim_.scene();
+    const ParticleSet& ps = sim_.particles();
+    std::ostringstream os;
+    os << "case " << s.caseName << " (" << s.path << "): dr = " << s.dr << " m, h = " << s.h() << " m ("
+       << kernelName(s.kernel) << "), c0 = " << sim_.constants().c0 << " m/s, " << ps.size() << " particles, "
+       << threads_ << " thread(s)";
+    log_.line(os.str());
+    std::vector<long> perPhase(sim_.phases().size(), 0);
+    long boundary = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) ps.isFluid(i) ? ++perPhase[ps.phase[i]] : ++boundary;
+    std::string line = "particles:";
+    for (std::size_t p = 0; p < perPhase.size(); ++p)
+      line += " " + sim_.phases()[p].name + " " + std::to_string(perPhase[p]);
+    log_.line(line + ", wall/dummy " + std::to_string(boundary));
+    std::string active;
+    for (const auto& e : sim_.effects()) active += (active.empty() ? "" : ", ") + std::string(e->name());
+    log_.line("active effects: " + active);
+  }
+
+  void writeOutput() {
+    const Scene& s = sim_.scene();
+    FrameInfo info{st_.time, s.dr, s.h(), s.caseName, &sim_.phases(), s.output.fields, s.output.float64,
+                   s.output.compressionLevel};
+    const std::string name = frameName(st_.frame);
+    writeVtu(dir_ + "/" + name, sim_.particles(), info);
+    pvd_.add(st_.time, name);
+    st_.frames = pvd_.entries();
+    ++st_.frame;
+    st_.nextOutput = static_cast<double>(st_.frame) * s.time.outputInterval;
+    if (st_.nextOutput > s.time.end && st_.time < s.time.end * (1.0 - kTimeEps)) st_.nextOutput = s.time.end;
+    writeCheckpointKeeping();
+    writeSummary("running");
+  }
+
+  void writeCheckpointKeeping() {
+    RunState saved = st_;
+    saved.wallSeconds = wallSeconds();
+    const std::string dir = dir_ + "/checkpoint";
+    writeCheckpoint(dir + "/" + checkpointName(st_.step), sim_, saved);
+    std::vector<std::string> all;
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().extension() == ".bin") all.push_back(e.path().string());
+    std::sort(all.begin(), all.end());
+    const std::size_t keep = static_cast<std::size_t>(sim_.scene().output.checkpointsKept);
+    for (std::size_t k = 0; k + keep < all.size(); ++k) fs::remove(all[k]);
+  }
+
+  void writeSummary(const std::string& status, const std::string& failure = "") {
+    SummaryContext c{status, threads_, wallSeconds(), sim_.scene().time.end, failure};
+    writeFileAtomically(dir_ + "/summary.json", summaryJson(sim_, st_, c));
+  }
+
+  void reportTimings() {
+    double total = 0.0;
+    for (const auto& t : sim_.timings()) total += t.seconds;
+    total += sim_.neighbourSeconds();
+    char buf[160];
+    log_.line("wall time per effect:");
+    for (const auto& t : sim_.timings()) {
+      std::snprintf(buf, sizeof buf, "  %-20s %9.2f s  %5.1f %%", t.name.c_str(), t.seconds,
+                    total > 0 ? 100.0 * t.seconds / total : 0.0);
+      log_.line(buf);
+    }
+    std::snprintf(buf, sizeof buf, "  %-20s %9.2f s  %5.1f %%", "neighbour search", sim_.neighbourSeconds(),
+                  total > 0 ? 100.0 * sim_.neighbourSeconds() / total : 0.0);
+    log_.line(buf);
+    std::snprintf(buf, sizeof buf, "  total wall time %.2f s", wallSeconds());
+    log_.line(buf);
+  }
+
+  int fail(double tStart, double dt, const std::string& exception) {
+    ParticleSet& ps = sim_.particles();
+    std::optional<WatchdogFailure> f = watchdog_.check(sim_);
+    if (!f) {
+      f = WatchdogFailure{"non-finite", {}, 0};
+      for (std::size_t i = 0; i < ps.size() && f->particles.size() < Watchdog::kMaxOffenders; ++i)
+        if (!std::isfinite(ps.x[i] + ps.z[i] + ps.vx[i] + ps.vz[i] + ps.rho[i])) f->particles.push_back(i);
+      f->count = f->particles.size();
+    }
+    std::ostringstream os;
+    os << "unstable at step " << st_.step << ", t = " << st_.time << " s (the step from t = " << tStart
+       << " s with dt = " << dt << " s): " << Watchdog::describe(sim_, *f);
+    if (!exception.empty()) os << "  (" << exception << ")\n";
+    fs::create_directories(dir_ + "/failure");
+    std::vector<std::size_t> subset = f->particles;
+    const Neighbours& nb = sim_.neighbours();
+    for (std::size_t i : f->particles)
+      if (i + 1 < nb.begin.size())
+        for (std::uint32_t k = nb.begin[i]; k < nb.begin[i + 1]; ++k) subset.push_back(nb.j[k]);
+    std::sort(subset.begin(), subset.end());
+    subset.erase(std::unique(subset.begin(), subset.end()), subset.end());
+    const Scene& s = sim_.scene();
+    FrameInfo info{st_.time, s.dr, s.h(), s.caseName, &sim_.phases(), sim_.outputFieldNames(), true, 1};
+    if (!subset.empty()) writeVtu(dir_ + "/failure/offenders.vtu", ps, info, subset);
+    pc_.restoreStart(ps);
+    const std::string culprit = sim_.evaluate(tStart, dt, true);
+    if (!culprit.empty())
+      os << "replaying the step's first evaluation from t = " << tStart << " s: effect '" << culprit
+         << "' is the first to produce a non-finite value.\n";
+    else
+      os << "replaying the step's first evaluation from t = " << tStart
+         << " s: every effect gives finite values, so the instability grew within the step (check the time-step "
+            "limits and the effect parameters).\n";
+    os << "the last good frame is " << (st_.frames.empty() ? "(none)" : st_.frames.back().file) << " at t = "
+       << (st_.frames.empty() ? 0.0 : st_.frames.back().time) << " s; the offenders and their neighbours are in "
+       << dir_ << "/failure/offenders.vtu";
+    writeFileAtomically(dir_ + "/failure/diagnosis.txt", os.str() + "\n");
+    writeSummary("failed", os.str());
+    log_.line("sph-solve: " + os.str());
+    return kExitUnstable;
+  }
+
+  const RunOptions& opt_;
+  Simulation& sim_;
+  std::string dir_;
+  Watchdog watchdog_;
+  PvdSeries pvd_;
+  PredictorCorrector pc_;
+  RunLog log_;
+  RunState st_;
+  int threads_;
+  bool evaluated_ = true;
+  Clock::time_point t0_ = Clock::now();
+};
+
+std::string defaultOut(const Scene& s) {
+  const std::string stem = fs::path(s.path).stem().string();
+  return "runs/" + s.caseName + (stem == "scene" ? "" : "_" + stem);
+}
+
+}  // namespace
+
+int runScene(const RunOptions& opt) {
+  try {
+    if (opt.threads < 0) throw SceneError("--threads must be >= 1 (got " + std::to_string(opt.threads) + ")");
+    if (opt.threads > 0) omp_set_num_threads(opt.threads);
+    Scene scene = readScene(opt.scene);
+    if (opt.end) {
+      if (!(*opt.end > 0.0)) throw SceneError("--end must be > 0 s");
+      scene.time.end = *opt.end;
+    }
+    const std::string dir = opt.out.empty() ? defaultOut(scene) : opt.out;
+    Simulation sim(std::move(scene));  // all checks of the input happen before anything is written
+
+    std::error_code ec;
+    const bool exists = fs::exists(dir, ec) && !fs::is_empty(dir, ec);
+    if (opt.restart && !exists) throw SceneError("--restart " + dir + ": no such run directory");
+    if (!opt.restart && exists) {
+      if (!opt.overwrite)
+        throw SceneError(dir + " already holds a run; use --restart to continue it or --overwrite to replace it");
+      fs::remove_all(dir);
+    }
+    Runner runner(opt, sim, dir);
+    if (opt.restart)
+      runner.resume();
+    else
+      runner.startFresh();
+    return runner.run();
+  } catch (const SceneError& e) {
+    std::cerr << "sph-solve: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "sph-solve: " << e.what() << '\n';
+    return kExitIo;
+  }
+}
+
+}  // namespace sedsph

@@ -1,0 +1,28 @@
+#pragma once
+// A whole run as sph-solve performs it: read and check the scene, build, step with the watchdog,
+// write frames, checkpoints, the .pvd and the summary; or resume from the last checkpoint.
+#include <optional>
+#include <string>
+
+namespace sedsph {
+
+struct RunOptions {
+  std::string scene;          // scene file (with --restart: optional, default RUN/scene.toml's source)
+  std::string out;            // run directory ("" = runs/<case>)
+  int threads = 0;            // 0 = OpenMP default
+  std::optional<double> end;  // overrides [time] end, s
+  bool restart = false;       // resume `out` from its last checkpoint
+  bool overwrite = false;     // replace an existing run directory
+  bool quiet = false;         // no console lines (the log file still gets them)
+  double progressSeconds = 5.0;
+};
+
+/// Exit codes: 0 complete, 2 bad input (scene, options), 3 unstable (watchdog), 4 I/O failure.
+int runScene(const RunOptions& options);
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitUnstable = 3;
+inline constexpr int kExitIo = 4;
+
+}  // namespace sedsph

@@ -1,0 +1,92 @@
+#include "run/summary.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "io/json_writer.hpp"
+
+namespace sedsph {
+
+std::vector<double> massPerPhase(const Simulation& sim) {
+  const ParticleSet& ps = sim.particles();
+  std::vector<double> mass(sim.phases().size(), 0.0);
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.isFluid(i)) mass[ps.phase[i]] += ps.m[i];
+  return mass;
+}
+
+void startStats(const Simulation& sim, RunState& st) {
+  const std::size_t n = sim.phases().size();
+  st.rhoRatioMin.assign(n, std::numeric_limits<double>::max());
+  st.rhoRatioMax.assign(n, -std::numeric_limits<double>::max());
+  st.massStart = massPerPhase(sim);
+  sampleStats(sim, st);
+}
+
+void sampleStats(const Simulation& sim, RunState& st) {
+  const ParticleSet& ps = sim.particles();
+  const auto& phases = sim.phases();
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!ps.isFluid(i)) continue;
+    const double r = ps.rho[i] / phases[ps.phase[i]].rho0;
+    st.rhoRatioMin[ps.phase[i]] = std::min(st.rhoRatioMin[ps.phase[i]], r);
+    st.rhoRatioMax[ps.phase[i]] = std::max(st.rhoRatioMax[ps.phase[i]], r);
+  }
+}
+
+std::string summaryJson(const Simulation& sim, const RunState& st, const SummaryContext& c) {
+  const Scene& s = sim.scene();
+  const ParticleSet& ps = sim.particles();
+  const auto& phases = sim.phases();
+  JsonWriter j;
+  j.beginObject();
+  j.value("status", c.status).value("case", s.caseName).value("scene", s.path).value("title", s.title);
+  j.value("dr", s.dr).value("h", s.h()).value("kernel", kernelName(s.kernel)).value("c0", sim.constants().c0);
+  j.value("threads", c.threads).value("steps", st.step).value("time", st.time).value("time_end", c.timeEnd);
+  j.value("wall_seconds", c.wallSeconds).value("frames", static_cast<long>(st.frames.size()));
+
+  std::vector<long> perPhase(phases.size(), 0);
+  long kinds[4] = {0, 0, 0, 0};
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    ++kinds[static_cast<int>(ps.kind[i])];
+    if (ps.isFluid(i)) ++perPhase[ps.phase[i]];
+  }
+  j.beginObject("particles").value("total", ps.size());
+  for (int k = 0; k < 4; ++k) j.value(kKindNames[static_cast<std::size_t>(k)], kinds[k]);
+  j.beginObject("per_phase");
+  for (std::size_t p = 0; p < phases.size(); ++p) j.value(phases[p].name, perPhase[p]);
+  j.endObject().endObject();
+
+  j.beginArray("effects");
+  for (const auto& t : sim.timings()) j.beginObject().value("name", t.name).value("seconds", t.seconds).endObject();
+  j.endArray();
+  j.value("neighbour_search_seconds", sim.neighbourSeconds());
+
+  j.beginObject("dt_limiter_counts");
+  for (const auto& [k, v] : st.limiterCounts) j.value(k, v);
+  j.endObject();
+
+  const std::vector<double> massEnd = massPerPhase(sim);
+  j.beginObject("rho_over_rho0");
+  for (std::size_t p = 0; p < phases.size(); ++p)
+    j.beginObject(phases[p].name).value("min", st.rhoRatioMin[p]).value("max", st.rhoRatioMax[p]).endObject();
+  j.endObject();
+  j.beginObject("mass");
+  for (std::size_t p = 0; p < phases.size(); ++p)
+    j.beginObject(phases[p].name).value("start", st.massStart[p]).value("end", massEnd[p]).endObject();
+  j.endObject();
+
+  EffectReport report;
+  for (const auto& e : sim.effects()) e->report(report);
+  j.beginObject("events");
+  for (const auto& [k, v] : report.events) j.value(k, v);
+  j.endObject();
+  j.beginObject("values");
+  for (const auto& [k, v] : report.values) j.value(k, v);
+  j.endObject();
+  if (!c.failure.empty()) j.value("failure", c.failure);
+  j.endObject();
+  return j.str();
+}
+
+}  // namespace sedsph

@@ -1,0 +1,29 @@
+#pragma once
+// The run summary (RUN/summary.json, docs/output-format.md): particles per phase, steps, wall time,
+// per-effect time, dt limiter counts, min/max rho/rho0 and mass per phase, events.
+#include <string>
+#include <vector>
+
+#include "core/simulation.hpp"
+#include "io/checkpoint.hpp"
+
+namespace sedsph {
+
+/// Starts the per-phase statistics of RunState (mass at the start, rho/rho0 extremes).
+void startStats(const Simulation& sim, RunState& st);
+/// Folds the current state into the rho/rho0 extremes (called every step).
+void sampleStats(const Simulation& sim, RunState& st);
+
+std::vector<double> massPerPhase(const Simulation& sim);
+
+struct SummaryContext {
+  std::string status;  // running | complete | failed
+  int threads = 1;
+  double wallSeconds = 0.0;
+  double timeEnd = 0.0;
+  std::string failure;  // diagnosis when failed
+};
+
+std::string summaryJson(const Simulation& sim, const RunState& st, const SummaryContext& c);
+
+}  // namespace sedsph

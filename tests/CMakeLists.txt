@@ -1,0 +1,5 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/extract/CMakeLists.txt)
+  add_subdirectory(extract)
+endif()
