@@ -15,7 +15,6 @@ add_library(sedsph STATIC
   effects/free_surface.cpp
   effects/gate.cpp
   effects/gravity.cpp
-  effects/kernel_correction.cpp
   effects/laminar_viscosity.cpp
   effects/pressure_gradient.cpp
   effects/registry.cpp

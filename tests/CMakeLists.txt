@@ -1,5 +1,46 @@
+# GoogleTest through ctest. Labels: unit (fast numerics), io, cases (runs of sph-solve), stability,
+# extract, slow (long runs, excluded from CI by setup.sh test unless SEDSPH_SLOW=1).
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+set(SEDSPH_TEST_SCRATCH ${CMAKE_BINARY_DIR}/test-scratch)
+add_library(sedsph_test_support STATIC support/run_case.cpp)
+target_include_directories(sedsph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(sedsph_test_support PUBLIC GTest::gtest PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+target_compile_definitions(sedsph_test_support PRIVATE
+  SEDSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SPH_SOLVE_EXE="$<TARGET_FILE:sph-solve>"
+  SEDSPH_TEST_SCRATCH="${SEDSPH_TEST_SCRATCH}")
+
+# sedsph_test(NAME LABEL sources...): one executable per test group, discovered into ctest.
+function(sedsph_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE sedsph sedsph_test_support GTest::gtest_main
+                        VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+  target_compile_definitions(${name} PRIVATE SEDSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} sph-solve)
+  # Passive OpenMP waiting: ctest runs two tests at once on two cores, and spinning threads of one
+  # test would steal the other's core.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_WAIT_POLICY=PASSIVE
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+sedsph_test(core_tests unit
+  core/kernel_test.cpp
+  core/cell_list_test.cpp
+  core/eos_test.cpp
+  core/geometry_test.cpp
+  core/initial_state_test.cpp)
+sedsph_test(io_tests io
+  io/vtu_roundtrip_test.cpp
+  io/scene_errors_test.cpp)
+sedsph_test(case_tests cases
+  cases/hydrostatic_test.cpp
+  cases/sediment_layer_test.cpp
+  cases/dam_break_test.cpp
+  cases/determinism_test.cpp
+  cases/watchdog_test.cpp)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/extract/CMakeLists.txt)
   add_subdirectory(extract)
 endif()

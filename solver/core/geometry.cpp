@@ -63,8 +63,13 @@ std::optional<std::array<int, 2>> selfIntersection(const std::vector<Vec2>& poly
       const bool adjacent = f == e + 1 || (closed && e == 0 && f == n - 1);
       const Vec2 &a = poly[e], &b = poly[(e + 1) % n], &c = poly[f], &d = poly[(f + 1) % n];
       if (adjacent) {
-        // Adjacent edges share a vertex; they are degenerate only if they fold back onto each other.
-        if (cross(a, b, d) == 0 && cross(c, d, a) == 0 && (onSegment(a, b, d) || onSegment(c, d, a)))
+        // Adjacent edges share one vertex; they overlap only if the other two ends fold back onto them.
+        const bool wrap = f != e + 1;  // the closing pair (first edge, last edge) shares a == d
+        const Vec2& shared = wrap ? a : b;
+        const Vec2& endE = wrap ? b : a;
+        const Vec2& endF = wrap ? c : d;
+        if (cross(shared, endE, endF) == 0 &&
+            (onSegment(shared, endE, endF) || onSegment(shared, endF, endE)))
           return std::array<int, 2>{e, f};
         continue;
       }

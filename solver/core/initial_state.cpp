@@ -135,6 +135,29 @@ ParticleSet buildParticles(const Scene& scene) {
   return ps;
 }
 
+std::vector<double> columnPressure(const Scene& scene, const ParticleSet& ps) {
+  const double dr = scene.dr, g = std::abs(scene.gravity[1]);
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.isFluid(i)) order.push_back(i);
+  auto column = [&](std::size_t i) { return static_cast<long>(std::floor(ps.x[i] / dr)); };
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const long ca = column(a), cb = column(b);
+    return ca != cb ? ca < cb : ps.z[a] > ps.z[b];
+  });
+  std::vector<double> p(ps.size(), 0.0);
+  double sum = 0.0;
+  for (std::size_t n = 0; n < order.size(); ++n) {
+    const std::size_t i = order[n];
+    const double rho0 = scene.phases[ps.phase[i]].rho0;
+    const std::size_t above = n > 0 ? order[n - 1] : i;
+    const bool continues = n > 0 && column(above) == column(i) && ps.z[above] - ps.z[i] < 1.5 * dr;
+    sum = continues ? sum + 0.5 * g * dr * (scene.phases[ps.phase[above]].rho0 + rho0) : 0.5 * g * dr * rho0;
+    p[i] = sum;
+  }
+  return p;
+}
+
 RunConstants makeConstants(const Scene& scene, const ParticleSet& ps) {
   RunConstants k;
   k.dr = scene.dr;
@@ -146,15 +169,15 @@ RunConstants makeConstants(const Scene& scene, const ParticleSet& ps) {
     k.c0 = *scene.eos.c0;
     return k;
   }
-  double zmin = 1e300, zmax = -1e300;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (ps.isFluid(i)) {
-      zmin = std::min(zmin, ps.z[i]);
-      zmax = std::max(zmax, ps.z[i]);
-    }
-  const double height = zmax >= zmin ? zmax - zmin + scene.dr : scene.dr;
+  // The pressure head of the initial fluid, p_max / (rho0_min g): the fluid height for one phase, more
+  // where a heavier layer lies below a lighter one.
+  double rho0Min = 1e300;
+  for (const auto& ph : scene.phases) rho0Min = std::min(rho0Min, ph.rho0);
   const double g = std::hypot(k.gx, k.gz);
-  const double u = std::max(scene.eos.velocityScale.value_or(0.0), std::sqrt(2.0 * g * height));
+  const auto p = columnPressure(scene, ps);
+  const double pMax = p.empty() ? 0.0 : *std::max_element(p.begin(), p.end());
+  const double head = g > 0.0 ? pMax / (rho0Min * g) + 0.5 * scene.dr : scene.dr;
+  const double u = std::max(scene.eos.velocityScale.value_or(0.0), std::sqrt(2.0 * g * head));
   k.c0 = scene.eos.soundSpeedFactor * u;
   return k;
 }
@@ -166,28 +189,13 @@ PhaseTable makePhases(const Scene& scene, const RunConstants& k) {
   return out;
 }
 
-void initialiseHydrostatic(const PhaseTable& phases, const RunConstants& k, ParticleSet& ps) {
-  const double dr = k.dr, g = std::abs(k.gz);
-  std::vector<std::size_t> order;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (ps.isFluid(i)) order.push_back(i);
-  auto column = [&](std::size_t i) { return static_cast<long>(std::floor(ps.x[i] / dr)); };
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const long ca = column(a), cb = column(b);
-    return ca != cb ? ca < cb : ps.z[a] > ps.z[b];
-  });
-  double p = 0.0;
-  for (std::size_t n = 0; n < order.size(); ++n) {
-    const std::size_t i = order[n];
-    const double rho0 = phases[ps.phase[i]].rho0;
-    const bool continues = n > 0 && column(order[n - 1]) == column(i) && ps.z[order[n - 1]] - ps.z[i] < 1.5 * dr;
-    if (continues)
-      p += 0.5 * g * dr * (phases[ps.phase[order[n - 1]]].rho0 + rho0);
-    else
-      p = 0.5 * g * dr * rho0;
-    ps.p[i] = p;
-    ps.rho[i] = phases[ps.phase[i]].density(p);
-    ps.m[i] = ps.rho[i] * dr * dr;  // volume m/rho = dr^2: consistent with the lattice spacing
+void initialiseHydrostatic(const Scene& scene, const PhaseTable& phases, ParticleSet& ps) {
+  const auto p = columnPressure(scene, ps);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!ps.isFluid(i)) continue;
+    ps.p[i] = p[i];
+    ps.rho[i] = phases[ps.phase[i]].density(p[i]);
+    ps.m[i] = ps.rho[i] * scene.dr * scene.dr;  // volume m/rho = dr^2: consistent with the lattice spacing
   }
 }
 

@@ -14,8 +14,8 @@ namespace sedsph {
 /// Masses rho0 dr^2 (walls: kWallReferenceDensity dr^2), density rho0, mu = rho0 nu, ids in order.
 ParticleSet buildParticles(const Scene& scene);
 
-/// c0 from the scene, or sound_speed_factor x max(velocity_scale, sqrt(2 g H)) with H the height
-/// of the initial fluid; h from h_over_dr.
+/// c0 from the scene, or sound_speed_factor x max(velocity_scale, sqrt(2 g H)) with H the pressure head
+/// p_max / (rho0_min g) of the initial fluid (its height for one phase); h from h_over_dr.
 RunConstants makeConstants(const Scene& scene, const ParticleSet& ps);
 PhaseTable makePhases(const Scene& scene, const RunConstants& k);
 
@@ -25,7 +25,9 @@ PhaseTable makePhases(const Scene& scene, const RunConstants& k);
 /// cell dr^2. (With m = rho0 dr^2 instead, volumes shrink with depth while the spacing does not; the
 /// pressure term's sum_j V_j grad W then no longer vanishes, and a still tank settles to a bottom
 /// pressure 1.1 % too high, measured.) Removes the start-up pressure wave of a fluid released at rho0.
-void initialiseHydrostatic(const PhaseTable& phases, const RunConstants& k, ParticleSet& ps);
+void initialiseHydrostatic(const Scene& scene, const PhaseTable& phases, ParticleSet& ps);
+/// The hydrostatic pressure of each fluid particle (0 for others) by the column rule above, Pa.
+std::vector<double> columnPressure(const Scene& scene, const ParticleSet& ps);
 
 /// Points of the wall band behind a polyline, for tests and the watchdog: signed depth behind the
 /// surface (> 0 on the solid side), or a negative value on the fluid side.

@@ -4,94 +4,89 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace sedsph {
 
 namespace {
-template <class T>
-void copyInto(std::vector<T>& dst, std::size_t at, const std::vector<T>& src) {
-  if (!src.empty()) std::memcpy(dst.data() + at, src.data(), src.size() * sizeof(T));
-}
+/// Headroom of each thread block's pair capacity over its last count. Dimensionless.
+constexpr double kCapacityHeadroom = 1.25;
+/// Capacity guess per particle for the first build: the kernel support holds pi (2.4)^2 ~ 18 lattice
+/// neighbours at h = 1.2 dr and 25 at h = 1.41 dr; 32 covers both with room for compression.
+constexpr std::size_t kFirstGuessPerParticle = 32;
 }  // namespace
+
+std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, const Kernel& kernel, Neighbours& out,
+                                       std::size_t lo, std::size_t hi, std::size_t base,
+                                       std::size_t capacity) const {
+  const double support2 = kernel.support() * kernel.support();
+  const auto sorted = cells_.sorted();
+  const int nx = cells_.nx(), nz = cells_.nz();
+  std::size_t at = base;
+  const std::size_t limit = base + capacity;
+  std::size_t found = 0;
+  for (std::size_t i = lo; i < hi; ++i) {
+    const bool boundaryI = ps.isBoundary(i);
+    const int cx = cells_.cellX(i), cz = cells_.cellZ(i);
+    const double xi = ps.x[i], zi = ps.z[i];
+    out.begin[i] = static_cast<std::uint32_t>(std::min(at, limit));
+    // Row-major cells: the three cells cx-1..cx+1 of a row are contiguous in sorted order.
+    const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, nx - 1);
+    for (int zc = std::max(cz - 1, 0); zc <= std::min(cz + 1, nz - 1); ++zc) {
+      const int row = nx * zc;
+      const std::uint32_t kEnd = cells_.start(row + x1 + 1);
+      for (std::uint32_t k = cells_.start(row + x0); k < kEnd; ++k) {
+        const std::uint32_t j = sorted[k];
+        if (j == i || (boundaryI && ps.isBoundary(j))) continue;
+        const double rx = xi - ps.x[j], rz = zi - ps.z[j];
+        const double r2 = rx * rx + rz * rz;
+        if (r2 >= support2) continue;
+        ++found;
+        if (at >= limit) continue;  // overflow: keep counting, the caller rebuilds with more room
+        const double r = std::sqrt(r2);
+        out.j[at] = j;
+        out.rx[at] = rx;
+        out.rz[at] = rz;
+        out.w[at] = kernel.w(r);
+        out.f[at] = kernel.f(r);
+        ++at;
+      }
+    }
+    out.end[i] = static_cast<std::uint32_t>(std::min(at, limit));
+  }
+  return found;
+}
 
 void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbours& out) {
   const std::size_t n = ps.size();
-  const double support = kernel.support();
-  const double support2 = support * support;
-  cells_.rebuild(ps.x, ps.z, support);
-  rows_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  out.begin.resize(n + 1);
-  int usedThreads = 1;
+  cells_.rebuild(ps.x, ps.z, kernel.support());
+  out.begin.resize(n);
+  out.end.resize(n);
+  const auto nt = static_cast<std::size_t>(omp_get_max_threads());
+  if (capacity_.size() != nt) capacity_.assign(nt, (n / nt + 1) * kFirstGuessPerParticle);
+  std::vector<std::size_t> found(nt, 0);
 
-  // Each thread builds the rows of a contiguous block of particles; blocks are then concatenated in
-  // particle order, so the result does not depend on the thread count.
-#pragma omp parallel
-  {
-    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-#pragma omp single
-    usedThreads = static_cast<int>(nt);
-    const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
-    ThreadRows& rows = rows_[t];
-    rows.count.assign(hi - lo, 0);
-    rows.j.clear();
-    rows.rx.clear();
-    rows.rz.clear();
-    rows.w.clear();
-    rows.f.clear();
-    const auto sorted = cells_.sorted();
-    for (std::size_t i = lo; i < hi; ++i) {
-      const bool boundaryI = ps.isBoundary(i);
-      const int cx = cells_.cellX(i), cz = cells_.cellZ(i);
-      const double xi = ps.x[i], zi = ps.z[i];
-      std::uint32_t count = 0;
-      // Row-major cells: the three cells (cx-1..cx+1) of a row are contiguous in sorted order.
-      const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, cells_.nx() - 1);
-      for (int zc = std::max(cz - 1, 0); zc <= std::min(cz + 1, cells_.nz() - 1); ++zc) {
-        const int row = cells_.nx() * zc;
-        const std::uint32_t kEnd = cells_.start(row + x1 + 1);
-        for (std::uint32_t k = cells_.start(row + x0); k < kEnd; ++k) {
-          const std::uint32_t j = sorted[k];
-          if (j == i || (boundaryI && ps.isBoundary(j))) continue;
-          const double rx = xi - ps.x[j], rz = zi - ps.z[j];
-          const double r2 = rx * rx + rz * rz;
-          if (r2 >= support2) continue;
-          const double r = std::sqrt(r2);
-          rows.j.push_back(j);
-          rows.rx.push_back(rx);
-          rows.rz.push_back(rz);
-          rows.w.push_back(kernel.w(r));
-          rows.f.push_back(kernel.f(r));
-          ++count;
-        }
-      }
-      rows.count[i - lo] = count;
+  // Each thread fills the rows of a contiguous block of particles straight into its own region of
+  // the output; a block that outgrows its region is rebuilt once with the capacity it needed.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    std::vector<std::size_t> base(nt + 1, 0);
+    for (std::size_t t = 0; t < nt; ++t) base[t + 1] = base[t] + capacity_[t];
+    if (out.j.size() < base[nt]) {
+      for (auto* v : {&out.rx, &out.rz, &out.w, &out.f}) v->resize(base[nt]);
+      out.j.resize(base[nt]);
     }
+    bool overflow = false;
+#pragma omp parallel for schedule(static, 1) reduction(|| : overflow)
+    for (std::size_t t = 0; t < nt; ++t) {
+      const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
+      found[t] = fillBlock(ps, kernel, out, lo, hi, base[t], capacity_[t]);
+      overflow = overflow || found[t] > capacity_[t];
+    }
+    for (std::size_t t = 0; t < nt; ++t)
+      capacity_[t] = std::max(capacity_[t], static_cast<std::size_t>(kCapacityHeadroom * static_cast<double>(found[t])) + 64);
+    if (!overflow) break;
   }
-
-  out.begin[0] = 0;
-  for (std::size_t t = 0; t < static_cast<std::size_t>(usedThreads); ++t) {
-    const std::size_t lo = n * t / static_cast<std::size_t>(usedThreads);
-    for (std::size_t k = 0; k < rows_[t].count.size(); ++k)
-      out.begin[lo + k + 1] = out.begin[lo + k] + rows_[t].count[k];
-  }
-  const std::size_t total = out.begin[n];
-  out.j.resize(total);
-  out.rx.resize(total);
-  out.rz.resize(total);
-  out.w.resize(total);
-  out.f.resize(total);
-#pragma omp parallel for schedule(static)
-  for (int t = 0; t < usedThreads; ++t) {
-    const auto ut = static_cast<std::size_t>(t);
-    const std::size_t at = out.begin[n * ut / static_cast<std::size_t>(usedThreads)];
-    copyInto(out.j, at, rows_[ut].j);
-    copyInto(out.rx, at, rows_[ut].rx);
-    copyInto(out.rz, at, rows_[ut].rz);
-    copyInto(out.w, at, rows_[ut].w);
-    copyInto(out.f, at, rows_[ut].f);
-  }
+  out.pairs = 0;
+  for (std::size_t f : found) out.pairs += f;
 }
 
 }  // namespace sedsph

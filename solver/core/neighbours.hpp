@@ -10,30 +10,32 @@
 
 namespace sedsph {
 
-/// Compressed rows: the neighbours of i are k in [begin[i], begin[i+1]), j[k] their indices.
-/// Self pairs are excluded; boundary-boundary pairs are excluded (no effect uses them).
+/// Rows of pairs: the neighbours of particle i are k in [begin[i], end[i]), j[k] their indices, in a
+/// fixed order (cells row by row, then particle index), whatever the thread count. Rows of different
+/// threads' blocks may be separated by unused slots. Self pairs and boundary-boundary pairs (which no
+/// effect uses) are left out.
 struct Neighbours {
-  std::vector<std::uint32_t> begin;  // size n + 1
+  std::vector<std::uint32_t> begin, end;  // size n
   std::vector<std::uint32_t> j;
-  std::vector<double> rx, rz;        // r_ij = r_i - r_j, m
-  std::vector<double> w;             // W(|r_ij|), 1/m^2
-  std::vector<double> f;             // (dW/dr)/r so that grad_i W_ij = f * r_ij, 1/m^4
-  std::size_t pairs() const { return j.size(); }
+  std::vector<double> rx, rz;             // r_ij = r_i - r_j, m
+  std::vector<double> w;                  // W(|r_ij|), 1/m^2
+  std::vector<double> f;                  // (dW/dr)/r so that grad_i W_ij = f * r_ij, 1/m^4
+  std::size_t pairs = 0;                  // number of listed pairs
 };
 
 class NeighbourSearch {
  public:
-  /// Rebuilds the cell list and the pair list for the current positions.
+  /// Rebuilds the cell list and the pairs for the current positions.
   void build(const ParticleSet& ps, const Kernel& kernel, Neighbours& out);
-  const CellList& cells() const { return cells_; }
 
  private:
-  struct ThreadRows {
-    std::vector<std::uint32_t> count, j;
-    std::vector<double> rx, rz, w, f;
-  };
+  /// Fills the rows of particles [lo, hi) from slot `base` on, writing at most `capacity` pairs;
+  /// returns the number of pairs found (which may exceed the capacity).
+  std::size_t fillBlock(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, std::size_t lo,
+                        std::size_t hi, std::size_t base, std::size_t capacity) const;
+
   CellList cells_;
-  std::vector<ThreadRows> rows_;
+  std::vector<std::size_t> capacity_;  // per thread block, from the previous build
 };
 
 }  // namespace sedsph

@@ -34,7 +34,7 @@ Simulation::Simulation(Scene scene)
                                       "pressure and the fluid would pass through them");
   for (auto& e : effects_) e->declareFields(ps_.extra);
   effectSeconds_.assign(effects_.size(), 0.0);
-  if (scene_.initialPressure == InitialPressure::Hydrostatic) initialiseHydrostatic(phases_, k_, ps_);
+  if (scene_.initialPressure == InitialPressure::Hydrostatic) initialiseHydrostatic(scene_, phases_, ps_);
 
   const auto names = outputFieldNames();
   for (const auto& f : scene_.output.fields)

@@ -89,9 +89,9 @@ std::string Watchdog::describe(const Simulation& sim, const WatchdogFailure& f) 
     os << "  id " << ps.id[i] << " phase " << (fluid ? sim.phases()[ps.phase[i]].name : "-") << " at (" << ps.x[i]
        << ", " << ps.z[i] << ") m, u = (" << ps.vx[i] << ", " << ps.vz[i] << ") m/s, rho/rho0 = "
        << (fluid ? ps.rho[i] / sim.phases()[ps.phase[i]].rho0 : 0.0) << ", p = " << ps.p[i] << " Pa";
-    if (i + 1 < nb.begin.size()) {
-      os << ", " << nb.begin[i + 1] - nb.begin[i] << " neighbours:";
-      for (std::uint32_t k = nb.begin[i]; k < nb.begin[i + 1] && k < nb.begin[i] + 12; ++k) os << ' ' << ps.id[nb.j[k]];
+    if (i < nb.end.size()) {
+      os << ", " << nb.end[i] - nb.begin[i] << " neighbours:";
+      for (std::uint32_t k = nb.begin[i]; k < nb.end[i] && k < nb.begin[i] + 12; ++k) os << ' ' << ps.id[nb.j[k]];
     }
     os << '\n';
   }

@@ -28,7 +28,7 @@ class ArtificialViscosity final : public Effect {
       if (ps.isBoundary(static_cast<std::size_t>(i)) || ps.rigid[i]) continue;
       double sx = 0.0, sz = 0.0;
       const double rhoi = ps.rho[i];
-      for (std::uint32_t k = nb.begin[i]; k < nb.begin[i + 1]; ++k) {
+      for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) {
         const std::uint32_t j = nb.j[k];
         const double vr = (ps.vx[i] - ps.vx[j]) * nb.rx[k] + (ps.vz[i] - ps.vz[j]) * nb.rz[k];
         if (vr >= 0.0) continue;

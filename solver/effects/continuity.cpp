@@ -21,7 +21,7 @@ class Continuity final : public Effect {
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (ps.isBoundary(static_cast<std::size_t>(i))) continue;
       double sum = 0.0;
-      for (std::uint32_t k = nb.begin[i]; k < nb.begin[i + 1]; ++k) {
+      for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) {
         const std::uint32_t j = nb.j[k];
         const double vdotr = (ps.vx[i] - ps.vx[j]) * nb.rx[k] + (ps.vz[i] - ps.vz[j]) * nb.rz[k];
         sum += ps.m[j] / ps.rho[j] * vdotr * nb.f[k];

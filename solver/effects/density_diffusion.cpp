@@ -32,7 +32,7 @@ class DensityDiffusion final : public Effect {
       const Phase& ph = ctx.phases[ps.phase[i]];
       const double rhoi = ps.rho[i];
       double sum = 0.0;
-      for (std::uint32_t k = nb.begin[i]; k < nb.begin[i + 1]; ++k) {
+      for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) {
         const std::uint32_t j = nb.j[k];
         if (ps.isBoundary(j) || ps.phase[j] != ps.phase[i]) continue;
         double drho = ps.rho[j] - rhoi;

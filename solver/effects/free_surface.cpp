@@ -25,7 +25,7 @@ class FreeSurface final : public Effect {
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (ps.isBoundary(static_cast<std::size_t>(i))) continue;
       double sum = selfW;
-      for (std::uint32_t k = nb.begin[i]; k < nb.begin[i + 1]; ++k) sum += nb.w[k];
+      for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) sum += nb.w[k];
       ps.surface[i] = area * sum < beta_ ? 1 : 0;
     }
   }

@@ -34,7 +34,7 @@ class LaminarViscosity final : public Effect {
       if (ps.isBoundary(static_cast<std::size_t>(i))) continue;
       const double rhoi = ps.rho[i], mui = ps.mu[i];
       double sx = 0.0, sz = 0.0;
-      for (std::uint32_t k = nb.begin[i]; k < nb.begin[i + 1]; ++k) {
+      for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) {
         const std::uint32_t j = nb.j[k];
         const bool wall = ps.isBoundary(j);
         const double rhoj = wall ? rhoi : ps.rho[j];

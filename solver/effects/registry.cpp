@@ -6,8 +6,6 @@ const std::vector<EffectInfo>& effectCatalogue() {
   static const std::vector<EffectInfo> catalogue = {
       {"gate", "a wall body moved at constant velocity (the dam-break gate)", makeGate},
       {"tait_eos", "pressure from density, Tait equation (paper eq 20)", makeTaitEos},
-      {"kernel_correction", "kernel gradient correction of the pressure term (Bonet & Lok 1999)",
-       makeKernelCorrection},
       {"free_surface", "free-surface flag, number-density form of paper eq 21", makeFreeSurface},
       {"wall_boundary", "wall and dummy particles: extrapolated pressure, no-slip (Adami et al. 2012)",
        makeWallBoundary},

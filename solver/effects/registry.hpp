@@ -36,7 +36,6 @@ std::vector<std::unique_ptr<Effect>> buildEffects(const Scene& scene, const Phas
 std::unique_ptr<Effect> makeGate(const EffectBuild&);
 std::unique_ptr<Effect> makeTaitEos(const EffectBuild&);
 std::unique_ptr<Effect> makeFreeSurface(const EffectBuild&);
-std::unique_ptr<Effect> makeKernelCorrection(const EffectBuild&);
 std::unique_ptr<Effect> makeWallBoundary(const EffectBuild&);
 std::unique_ptr<Effect> makeGravity(const EffectBuild&);
 std::unique_ptr<Effect> makePressureGradient(const EffectBuild&);

@@ -42,7 +42,7 @@ class WallBoundary final : public Effect {
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (!ps.isBoundary(static_cast<std::size_t>(i))) continue;
       double sw = 0.0, sp = 0.0, srx = 0.0, srz = 0.0, svx = 0.0, svz = 0.0;
-      for (std::uint32_t k = nb.begin[i]; k < nb.begin[i + 1]; ++k) {
+      for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) {
         const std::uint32_t j = nb.j[k];  // a fluid neighbour: boundary pairs are not listed
         const double w = nb.w[k];
         sw += w;

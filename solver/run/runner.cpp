@@ -193,8 +193,8 @@ class Runner {
     std::vector<std::size_t> subset = f->particles;
     const Neighbours& nb = sim_.neighbours();
     for (std::size_t i : f->particles)
-      if (i + 1 < nb.begin.size())
-        for (std::uint32_t k = nb.begin[i]; k < nb.begin[i + 1]; ++k) subset.push_back(nb.j[k]);
+      if (i < nb.end.size())
+        for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) subset.push_back(nb.j[k]);
     std::sort(subset.begin(), subset.end());
     subset.erase(std::unique(subset.begin(), subset.end()), subset.end());
     const Scene& s = sim_.scene();

@@ -1,0 +1,107 @@
+// The initial particle set of a scene: lattice fills, wall layers, hydrostatic start.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/initial_state.hpp"
+#include "io/scene_reader.hpp"
+
+namespace sedsph {
+namespace {
+
+const char* kTank = R"(
+[resolution]
+dr = 0.01
+[phases.water]
+rho0 = 1000.0
+nu = 1e-6
+[phases.sand]
+rho0 = 2650.0
+nu = 1e-3
+[fill.water]
+phase = "water"
+box = { min = [0.0, 0.0], max = [0.4, 0.2] }
+[fill.sand]
+phase = "sand"
+box = { min = [0.0, 0.0], max = [0.4, 0.05] }
+[wall.tank]
+polyline = [[0.0, 0.3], [0.0, 0.0], [0.4, 0.0], [0.4, 0.3]]
+[wall.block]
+box = { min = [0.2, 0.1], max = [0.25, 0.3] }
+[effects.tait_eos]
+[time]
+end = 1.0
+output_interval = 0.1
+)";
+
+Scene tank() { return sceneFromParams(Params::parseString(kTank, "tank.toml")); }
+
+TEST(InitialState, FillsTheLatticeAndLaterFillsWin) {
+  const Scene s = tank();
+  const ParticleSet ps = buildParticles(s);
+  long water = 0, sand = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!ps.isFluid(i)) continue;
+    (ps.phase[i] == 1 ? sand : water) += 1;
+    // lattice centres (i + 1/2) dr
+    EXPECT_NEAR(std::fmod(ps.x[i] / 0.01, 1.0), 0.5, 1e-9);
+    if (ps.phase[i] == 1) {
+      EXPECT_LT(ps.z[i], 0.05);
+    }
+  }
+  EXPECT_EQ(sand, 40 * 5);
+  // 40 x 20 lattice cells, minus the sand rows and the block 0.2-0.25 x 0.1-0.2 (5 x 10 cells).
+  EXPECT_EQ(water, 40 * 20 - 40 * 5 - 5 * 10);
+}
+
+TEST(InitialState, WallsHaveOneWallAndTwoDummyLayersAndNoOverlaps) {
+  const Scene s = tank();
+  const ParticleSet ps = buildParticles(s);
+  long wall = 0, dummy = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.body[i] != 1) continue;  // the tank polyline
+    const double depth = depthBehindWall(s.walls[0], ps.x[i], ps.z[i]);
+    EXPECT_GT(depth, 0.0);
+    EXPECT_LE(depth, 3 * 0.01 + 1e-12);
+    (ps.kind[i] == Kind::Wall ? wall : dummy) += 1;
+    if (ps.kind[i] == Kind::Wall) {
+      EXPECT_LT(depth, 0.01);  // the wall line: the first layer, (0 + 1/2) dr behind the surface
+    } else {
+      EXPECT_GE(depth, 0.01);
+    }
+  }
+  // The wall line: the floor row under the 40 columns, the side walls' first rows (30 each), and the
+  // particles dr/sqrt(2) < dr from a vertex: the two bottom corners and the two caps past the open ends.
+  EXPECT_EQ(wall, 40 + 30 + 30 + 4);
+  EXPECT_GT(dummy, 2 * wall);  // two dummy lines, plus the corner quadrants
+  for (std::size_t a = 0; a < ps.size(); ++a)
+    for (std::size_t b = a + 1; b < ps.size(); ++b)
+      ASSERT_GT(std::hypot(ps.x[a] - ps.x[b], ps.z[a] - ps.z[b]), 0.5 * 0.01) << "particles " << a << ", " << b;
+}
+
+// Hydrostatic start: each particle carries the weight of its column above (rho0 g dr per particle),
+// density from the phase's EOS, mass rho dr^2 (volume exactly dr^2).
+TEST(InitialState, HydrostaticStartCarriesTheColumnWeight) {
+  const Scene s = tank();
+  ParticleSet ps = buildParticles(s);
+  const RunConstants k = makeConstants(s, ps);
+  const PhaseTable phases = makePhases(s, k);
+  initialiseHydrostatic(s, phases, ps);
+  const double g = 9.81, dr = 0.01;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!ps.isFluid(i) || ps.x[i] < 0.1 || ps.x[i] > 0.15) continue;  // a column clear of the block
+    const double z = ps.z[i];
+    // water above 0.05 m, sand below: p = rho_w g (0.2 - z) above, + rho_s g (0.05 - z) ... below
+    const double expected = z > 0.05 ? 1000.0 * g * (0.2 - z) : 1000.0 * g * 0.15 + 2650.0 * g * (0.05 - z);
+    EXPECT_NEAR(ps.p[i], expected, 1e-9 * expected);
+    EXPECT_NEAR(ps.m[i] / ps.rho[i], dr * dr, 1e-15);
+    EXPECT_NEAR(phases[ps.phase[i]].pressure(ps.rho[i]), ps.p[i], 1e-6 * phases[ps.phase[i]].B);
+  }
+  // c0 = 10 sqrt(2 g H) with H the pressure head p_max / (rho0_min g) of the bottom particle plus dr/2
+  // (sound_speed_factor default 10): 0.15 m of water and 0.05 m of sand weigh as 0.2825 m of water.
+  const double head = (1000.0 * 0.15 + 2650.0 * 0.045) / 1000.0 + 0.005;
+  EXPECT_NEAR(k.c0, 10.0 * std::sqrt(2.0 * g * head), 1e-9);
+}
+
+}  // namespace
+}  // namespace sedsph
