@@ -44,3 +44,16 @@ sedsph_test(case_tests cases
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/extract/CMakeLists.txt)
   add_subdirectory(extract)
 endif()
+
+# The 38 mm dam break against the digitised profiles: a coarse run (fixture), then extract's comparison.
+if(TARGET extract_tests)
+  set(D38_RUN ${SEDSPH_TEST_SCRATCH}/d38_coarse_run)
+  add_test(NAME d38_coarse_run COMMAND sph-solve ${PROJECT_SOURCE_DIR}/cases/dam_break_wet/d38_coarse.toml
+           --out ${D38_RUN} --overwrite --quiet --threads 1)
+  set_tests_properties(d38_coarse_run PROPERTIES FIXTURES_SETUP d38_run LABELS cases
+                       ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+  add_test(NAME DamBreakD38.AgainstTheExperiment
+           COMMAND extract_tests --gtest_filter=DamBreakD38.FreeSurfaceMatchesTheDigitisedProfiles)
+  set_tests_properties(DamBreakD38.AgainstTheExperiment PROPERTIES ENVIRONMENT SEDSPH_D38_RUN=${D38_RUN}
+                       FIXTURES_REQUIRED d38_run LABELS "extract;cases")
+endif()

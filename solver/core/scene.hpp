@@ -53,6 +53,7 @@ struct TimeSpec {
   double forceFactor = 0.25;
   std::optional<double> fixedDt;   // s; variable dt when absent
   double outputInterval = 0.01;    // s
+  std::vector<double> outputTimes; // s, extra frames (e.g. the times of measured profiles), ascending
   int sortInterval = 10;           // steps between particle reordering by cell
 };
 

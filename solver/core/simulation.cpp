@@ -63,7 +63,8 @@ void Simulation::runStage(Stage stage, StepContext& ctx, bool checkEach, std::st
 
 std::string Simulation::evaluate(double t, double dt, bool checkEach) {
   std::string culprit;
-  StepContext ctx{ps_, nb_, kernel_, phases_, k_, t, dt};
+  gradient_.invalidate();
+  StepContext ctx{ps_, nb_, kernel_, phases_, k_, t, dt, &gradient_};
   runStage(Stage::Kinematics, ctx, checkEach, culprit);
   const auto t0 = Clock::now();
   search_.build(ps_, kernel_, nb_);
@@ -73,13 +74,14 @@ std::string Simulation::evaluate(double t, double dt, bool checkEach) {
   std::fill(ps_.drho.begin(), ps_.drho.end(), 0.0);
   runStage(Stage::Closure, ctx, checkEach, culprit);
   runStage(Stage::Boundary, ctx, checkEach, culprit);
+  runStage(Stage::Rheology, ctx, checkEach, culprit);
   runStage(Stage::Force, ctx, checkEach, culprit);
   return culprit;
 }
 
 void Simulation::postStep(double t, double dt) {
   std::string unused;
-  StepContext ctx{ps_, nb_, kernel_, phases_, k_, t, dt};
+  StepContext ctx{ps_, nb_, kernel_, phases_, k_, t, dt, &gradient_};
   runStage(Stage::PostStep, ctx, false, unused);
 }
 
@@ -99,7 +101,7 @@ TimeStepLimit Simulation::chooseDt(double t) const {
     const double force = scene_.time.forceFactor * std::sqrt(h / std::sqrt(a2max));
     if (force < best.dt) best = {force, "force"};
   }
-  StepContext ctx{const_cast<ParticleSet&>(ps_), nb_, kernel_, phases_, k_, t, 0.0};
+  StepContext ctx{const_cast<ParticleSet&>(ps_), nb_, kernel_, phases_, k_, t, 0.0, nullptr};
   for (const auto& e : effects_)
     if (auto lim = e->maxDt(ctx); lim && lim->dt < best.dt) best = *lim;
   return best;

@@ -62,6 +62,7 @@ class Simulation {
   std::vector<std::unique_ptr<Effect>> effects_;
   std::vector<double> effectSeconds_;
   double neighbourSeconds_ = 0.0;
+  LazyVelocityGradient gradient_;
   CellList sortCells_;
   std::vector<std::uint32_t> order_;
 };

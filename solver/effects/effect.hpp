@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/kernel.hpp"
+#include "core/velocity_gradient.hpp"
 #include "core/neighbours.hpp"
 #include "core/particle_set.hpp"
 #include "core/phase.hpp"
@@ -17,10 +18,13 @@
 namespace sedsph {
 
 /// When an effect runs within one force evaluation, in this order:
-/// Kinematics (prescribed motion) -> neighbour search -> Closure (rho -> p, mu_eff, flags) ->
-/// Boundary (wall pressure and velocity from the fluid) -> Force (accelerations, density rate).
-/// PostStep effects run once after each full step (inflow, outflow, events).
-enum class Stage { Kinematics, Closure, Boundary, Force, PostStep };
+/// Kinematics (prescribed motion) -> neighbour search -> Closure (rho -> p, flags) ->
+/// Boundary (wall pressure and ghost velocity from the fluid) -> Rheology (mu_eff, rigid flags, eddy
+/// viscosity: they need p and the velocity gradient with the walls' no-slip) -> Force (accelerations,
+/// density rate). PostStep effects run once after each full step (inflow, outflow, events).
+/// Every effect but PostStep ones must be a pure function of the state and t: the integrator may reuse
+/// an evaluation (restart equality depends on it).
+enum class Stage { Kinematics, Closure, Boundary, Rheology, Force, PostStep };
 
 /// Everything an effect may read or write during one evaluation.
 struct StepContext {
@@ -31,6 +35,10 @@ struct StepContext {
   const RunConstants& k;
   double t;   // time of the state being evaluated, s
   double dt;  // the step being taken, s (0 before the first step is chosen)
+  LazyVelocityGradient* gradient = nullptr;
+
+  /// The SPH velocity gradient of this evaluation (computed on first use).
+  const VelocityGradient& velocityGradient() { return gradient->get(ps, nb); }
 };
 
 struct TimeStepLimit {

@@ -69,6 +69,12 @@ JsonWriter& JsonWriter::value(std::string_view key, double v) {
   return *this;
 }
 
+JsonWriter& JsonWriter::null(std::string_view key) {
+  prefix(key);
+  os_ << "null";
+  return *this;
+}
+
 JsonWriter& JsonWriter::value(std::string_view key, long v) {
   prefix(key);
   os_ << v;

@@ -20,6 +20,7 @@ class JsonWriter {
   JsonWriter& value(std::string_view key, bool v);
   JsonWriter& value(std::string_view key, std::string_view v);
   JsonWriter& value(std::string_view key, const char* v) { return value(key, std::string_view(v)); }
+  JsonWriter& null(std::string_view key);
   std::string str() const { return os_.str() + "\n"; }
 
  private:

@@ -262,6 +262,19 @@ std::vector<std::string> Params::strings(std::string_view key) const {
   return out;
 }
 
+std::vector<double> Params::numbers(std::string_view key) const {
+  const toml::node* n = impl_->get(key);
+  if (!n) return {};
+  const toml::array* a = n->as_array();
+  if (!a) fail(key, "expected a list of numbers");
+  std::vector<double> out;
+  for (const auto& e : *a) {
+    if (!e.is_number()) fail(key, "expected a list of numbers");
+    out.push_back(*e.value<double>());
+  }
+  return out;
+}
+
 std::optional<Params> Params::optionalTable(std::string_view key) const {
   const toml::node* n = impl_->get(key);
   if (!n) return std::nullopt;

@@ -55,6 +55,7 @@ class Params {
   std::optional<Vec2> optionalVec2(std::string_view key) const;
   std::vector<Vec2> points(std::string_view key) const;  // [[x, z], ...]
   std::vector<std::string> strings(std::string_view key) const;
+  std::vector<double> numbers(std::string_view key) const;  // [] when absent
   Params table(std::string_view key) const;
   std::optional<Params> optionalTable(std::string_view key) const;
   /// Child tables in the order they were first written in the files (base file first).

@@ -120,6 +120,10 @@ void readTime(const Params& root, Scene& s) {
   s.time.forceFactor = t.positive("force_factor", constants::kForceDtFactor);
   if (t.has("dt")) s.time.fixedDt = t.positive("dt");
   s.time.outputInterval = t.positive("output_interval");
+  s.time.outputTimes = t.numbers("output_times");
+  for (std::size_t k = 0; k < s.time.outputTimes.size(); ++k)
+    if (!(s.time.outputTimes[k] > 0.0) || (k > 0 && !(s.time.outputTimes[k] > s.time.outputTimes[k - 1])))
+      t.fail("output_times", "must be positive and increasing (s)");
   s.time.sortInterval = static_cast<int>(t.integer("sort_interval", 10));
   if (s.time.sortInterval < 1) t.fail("sort_interval", "must be >= 1 (steps)");
   t.finish();

@@ -34,6 +34,15 @@ std::string frameName(long k) {
   return buf;
 }
 
+/// The next output time after t: the next multiple of the interval, an explicit output time, or the end.
+double nextOutputAfter(const TimeSpec& ts, double t) {
+  const double slack = kTimeEps * ts.outputInterval;
+  double next = (std::floor((t + slack) / ts.outputInterval) + 1.0) * ts.outputInterval;
+  for (double extra : ts.outputTimes)
+    if (extra > t + slack) next = std::min(next, extra);
+  return std::min(next, ts.end);
+}
+
 std::string checkpointName(long step) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "ckpt_%012ld.bin", step);
@@ -134,8 +143,7 @@ class Runner {
     pvd_.add(st_.time, name);
     st_.frames = pvd_.entries();
     ++st_.frame;
-    st_.nextOutput = static_cast<double>(st_.frame) * s.time.outputInterval;
-    if (st_.nextOutput > s.time.end && st_.time < s.time.end * (1.0 - kTimeEps)) st_.nextOutput = s.time.end;
+    st_.nextOutput = nextOutputAfter(s.time, st_.time);
     writeCheckpointKeeping();
     writeSummary("running");
   }

@@ -68,8 +68,14 @@ std::string summaryJson(const Simulation& sim, const RunState& st, const Summary
 
   const std::vector<double> massEnd = massPerPhase(sim);
   j.beginObject("rho_over_rho0");
-  for (std::size_t p = 0; p < phases.size(); ++p)
-    j.beginObject(phases[p].name).value("min", st.rhoRatioMin[p]).value("max", st.rhoRatioMax[p]).endObject();
+  for (std::size_t p = 0; p < phases.size(); ++p) {
+    j.beginObject(phases[p].name);
+    if (st.rhoRatioMin[p] <= st.rhoRatioMax[p])
+      j.value("min", st.rhoRatioMin[p]).value("max", st.rhoRatioMax[p]);
+    else  // the phase has no particle
+      j.null("min").null("max");
+    j.endObject();
+  }
   j.endObject();
   j.beginObject("mass");
   for (std::size_t p = 0; p < phases.size(); ++p)

@@ -1,0 +1,34 @@
+#include "core/velocity_gradient.hpp"
+
+namespace sedsph {
+
+void VelocityGradient::compute(const ParticleSet& ps, const Neighbours& nb) {
+  const std::size_t n = ps.size();
+  for (auto* v : {&dudx, &dudz, &dwdx, &dwdz}) v->assign(n, 0.0);
+  const std::vector<double>* gvx = ps.extra.find("wall_vx");
+  const std::vector<double>* gvz = ps.extra.find("wall_vz");
+  const auto sn = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < sn; ++i) {
+    if (ps.isBoundary(static_cast<std::size_t>(i))) continue;
+    double xx = 0.0, xz = 0.0, zx = 0.0, zz = 0.0;
+    for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) {
+      const std::uint32_t j = nb.j[k];
+      const bool wall = ps.isBoundary(j);
+      const double uj = wall && gvx ? (*gvx)[j] : ps.vx[j];
+      const double wj = wall && gvz ? (*gvz)[j] : ps.vz[j];
+      const double c = ps.m[j] / ps.rho[j] * nb.f[k];  // grad_i W_ij = f r_ij
+      const double du = uj - ps.vx[i], dw = wj - ps.vz[i];
+      xx += c * du * nb.rx[k];
+      xz += c * du * nb.rz[k];
+      zx += c * dw * nb.rx[k];
+      zz += c * dw * nb.rz[k];
+    }
+    dudx[i] = xx;
+    dudz[i] = xz;
+    dwdx[i] = zx;
+    dwdz[i] = zz;
+  }
+}
+
+}  // namespace sedsph
