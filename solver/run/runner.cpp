@@ -71,6 +71,7 @@ class Runner {
     const std::string ckpt = latestCheckpoint(dir_ + "/checkpoint");
     if (ckpt.empty()) throw std::runtime_error(dir_ + ": no complete checkpoint to restart from");
     st_ = readCheckpoint(ckpt, sim_);
+    st_.nextOutput = nextOutputAfter(sim_.scene().time, st_.time);  // the end time may have changed (--end)
     pvd_.entries() = st_.frames;
     log_.setQuiet(opt_.quiet);
     log_.open(dir_ + "/log.txt", true);
