@@ -12,11 +12,14 @@ add_library(sedsph STATIC
   core/watchdog.cpp
   effects/artificial_viscosity.cpp
   effects/continuity.cpp
+  effects/crossing_event.cpp
   effects/density_diffusion.cpp
   effects/free_surface.cpp
   effects/gate.cpp
   effects/gravity.cpp
+  effects/inflow.cpp
   effects/laminar_viscosity.cpp
+  effects/outflow.cpp
   effects/pressure_gradient.cpp
   effects/registry.cpp
   effects/tait_eos.cpp

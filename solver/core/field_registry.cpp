@@ -36,6 +36,7 @@ void FieldRegistry::resize(std::size_t n) {
 }
 
 void FieldRegistry::permute(std::span<const std::uint32_t> order) {
+  size_ = order.size();
   std::vector<double> scratch;
   for (auto& f : fields_) applyPermutation(f.values, order, scratch);
 }

@@ -30,7 +30,7 @@ class FieldRegistry {
   std::vector<Field>& fields() { return fields_; }
 
   void resize(std::size_t n);
-  /// out[k] = in[order[k]] for every field.
+  /// out[k] = in[order[k]] for every field (order may be shorter: particles removed).
   void permute(std::span<const std::uint32_t> order);
 
  private:

@@ -21,8 +21,24 @@ std::size_t ParticleSet::add(double px, double pz, Kind k, std::uint8_t ph, doub
   phase[i] = ph;
   m[i] = mass;
   rho[i] = density;
-  id[i] = static_cast<std::uint32_t>(i);
+  if (!freeIds.empty()) {
+    id[i] = freeIds.front();
+    freeIds.erase(freeIds.begin());
+  } else {
+    id[i] = nextId++;
+  }
   return i;
+}
+
+void ParticleSet::removeIf(const std::vector<std::uint8_t>& remove) {
+  keep_.clear();
+  for (std::size_t i = 0; i < size(); ++i) {
+    if (remove[i])
+      freeIds.push_back(id[i]);
+    else
+      keep_.push_back(static_cast<std::uint32_t>(i));
+  }
+  if (keep_.size() != size()) permute(keep_);
 }
 
 void ParticleSet::permute(std::span<const std::uint32_t> order) {

@@ -37,17 +37,24 @@ struct ParticleSet {
   /// Wall and dummy particles (fixed or moving walls); fluid and buffer particles carry a phase.
   bool isBoundary(std::size_t i) const { return kind[i] == Kind::Wall || kind[i] == Kind::Dummy; }
 
+  // Ids: new particles take the oldest released id first, else the next unused one (recycling keeps the
+  // ids compact and the choice deterministic). Both are saved in checkpoints.
+  std::vector<std::uint32_t> freeIds;  // released ids, oldest first
+  std::uint32_t nextId = 0;            // the smallest id never used
+
   void resize(std::size_t n);
-  /// Appends one particle with zero velocity and rates; returns its index.
+  /// Appends one particle with zero velocity and rates and a fresh id; returns its index.
   std::size_t add(double px, double pz, Kind k, std::uint8_t ph, double mass, double density);
   /// Reorders every array: new[k] = old[order[k]].
   void permute(std::span<const std::uint32_t> order);
+  /// Removes the particles with remove[i] != 0 (keeping the others' order) and releases their ids.
+  void removeIf(const std::vector<std::uint8_t>& remove);
 
  private:
   std::vector<double> scratchReal_;
   std::vector<std::uint8_t> scratchByte_;
   std::vector<Kind> scratchKind_;
-  std::vector<std::uint32_t> scratchId_;
+  std::vector<std::uint32_t> scratchId_, keep_;
 };
 
 }  // namespace sedsph

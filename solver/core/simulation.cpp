@@ -35,6 +35,8 @@ Simulation::Simulation(Scene scene)
   for (auto& e : effects_) e->declareFields(ps_.extra);
   effectSeconds_.assign(effects_.size(), 0.0);
   if (scene_.initialPressure == InitialPressure::Hydrostatic) initialiseHydrostatic(scene_, phases_, ps_);
+  StepContext ctx{ps_, nb_, kernel_, phases_, k_, 0.0, 0.0, &gradient_};
+  for (auto& e : effects_) e->start(ctx);
 
   const auto names = outputFieldNames();
   for (const auto& f : scene_.output.fields)

@@ -60,6 +60,8 @@ class Effect {
   virtual Stage stage() const = 0;
   /// Registers the per-particle fields the effect owns (called once, before the run).
   virtual void declareFields(FieldRegistry&) {}
+  /// Adds what the effect needs to the initial state (e.g. the inflow buffer); once, for a fresh run.
+  virtual void start(StepContext&) {}
   virtual void apply(StepContext& ctx) = 0;
   /// The largest stable step this effect allows for the current state, if it limits it.
   virtual std::optional<TimeStepLimit> maxDt(const StepContext&) const { return std::nullopt; }

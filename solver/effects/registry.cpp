@@ -16,6 +16,9 @@ const std::vector<EffectInfo>& effectCatalogue() {
        makeArtificialViscosity},
       {"continuity", "density rate, paper eq 6 in volume form", makeContinuity},
       {"density_diffusion", "delta-SPH density diffusion between same-phase pairs", makeDensityDiffusion},
+      {"inflow", "a discharge through an inlet by a buffer of recycled particles (paper sec 6)", makeInflow},
+      {"outflow", "removes fluid leaving through the outlet, ids recycled to the inflow", makeOutflow},
+      {"crossing_event", "records when a phase first crosses a line (e.g. overtopping_start)", makeCrossingEvent},
   };
   return catalogue;
 }

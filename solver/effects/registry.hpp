@@ -43,5 +43,8 @@ std::unique_ptr<Effect> makeLaminarViscosity(const EffectBuild&);
 std::unique_ptr<Effect> makeArtificialViscosity(const EffectBuild&);
 std::unique_ptr<Effect> makeContinuity(const EffectBuild&);
 std::unique_ptr<Effect> makeDensityDiffusion(const EffectBuild&);
+std::unique_ptr<Effect> makeInflow(const EffectBuild&);
+std::unique_ptr<Effect> makeOutflow(const EffectBuild&);
+std::unique_ptr<Effect> makeCrossingEvent(const EffectBuild&);
 
 }  // namespace sedsph

@@ -35,9 +35,10 @@ TimeStepLimit PredictorCorrector::step(Simulation& sim, double t, double maxDt, 
     ps.x[i] += half * ps.vx[i];
     ps.z[i] += half * ps.vz[i];
     if (ps.isBoundary(static_cast<std::size_t>(i))) continue;
+    ps.rho[i] += half * ps.drho[i];
+    if (ps.kind[i] == Kind::Buffer) continue;  // inflow buffer: prescribed velocity
     ps.vx[i] += half * ps.ax[i];
     ps.vz[i] += half * ps.az[i];
-    ps.rho[i] += half * ps.drho[i];
   }
 
   sim.evaluate(t + half, dt);
@@ -49,12 +50,17 @@ TimeStepLimit PredictorCorrector::step(Simulation& sim, double t, double maxDt, 
       ps.z[i] = z0_[i] + dt * ps.vz[i];
       continue;
     }
+    ps.rho[i] = rho0_[i] + dt * ps.drho[i];
+    if (ps.kind[i] == Kind::Buffer) {  // inflow buffer: moves at its prescribed velocity
+      ps.x[i] = x0_[i] + dt * ps.vx[i];
+      ps.z[i] = z0_[i] + dt * ps.vz[i];
+      continue;
+    }
     const double vx1 = vx0_[i] + dt * ps.ax[i], vz1 = vz0_[i] + dt * ps.az[i];
     ps.x[i] = x0_[i] + half * (vx0_[i] + vx1);
     ps.z[i] = z0_[i] + half * (vz0_[i] + vz1);
     ps.vx[i] = vx1;
     ps.vz[i] = vz1;
-    ps.rho[i] = rho0_[i] + dt * ps.drho[i];
   }
 
   sim.postStep(t + dt, dt);

@@ -5,7 +5,8 @@
 //   correct  u^{n+1} = u^n + dt a^{n+1/2}, rho^{n+1} = rho^n + dt D^{n+1/2},  r^{n+1} = r^n + dt (u^n + u^{n+1})/2
 // The position update is paper eq 13. Rigid sediment takes the same path with only its shear
 // acceleration (eqs 16-17), because pressure and gravity skip it. Wall bodies move kinematically with
-// the velocity their motion effect sets.
+// the velocity their motion effect sets; inflow-buffer particles move at their prescribed velocity while
+// their density follows the continuity equation (a piston that feels the reservoir it feeds).
 #include <vector>
 
 #include "core/simulation.hpp"

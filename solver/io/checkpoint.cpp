@@ -13,7 +13,7 @@ namespace sedsph {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'E', 'D', 'S', 'P', 'H', 'C', 'K'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;
 constexpr char kEnd[4] = {'E', 'N', 'D', '!'};
 
 class Out {
@@ -52,6 +52,14 @@ class In {
     is_.read(s.data(), static_cast<std::streamsize>(n));
     check();
     return s;
+  }
+  /// The length prefix of the next array, without consuming it.
+  std::size_t peekLength() {
+    const auto at = is_.tellg();
+    const auto n = pod<std::uint64_t>();
+    is_.seekg(at);
+    if (n > (1ULL << 32)) fail("implausible array length");
+    return static_cast<std::size_t>(n);
   }
   template <class T>
   void vec(std::vector<T>& v, std::size_t expected) {
@@ -105,6 +113,8 @@ void writeCheckpoint(const std::string& path, const Simulation& sim, const RunSt
     for (const auto* v : {&ps.phase, &ps.body, &ps.rigid, &ps.surface}) o.vec(*v);
     o.vec(ps.kind);
     o.vec(ps.id);
+    o.vec(ps.freeIds);
+    o.pod(ps.nextId);
     o.pod<std::uint64_t>(ps.extra.fields().size());
     for (const auto& f : ps.extra.fields()) {
       o.str(f.name);
@@ -159,6 +169,9 @@ RunState readCheckpoint(const std::string& path, Simulation& sim) {
   for (auto* v : {&ps.phase, &ps.body, &ps.rigid, &ps.surface}) in.vec(*v, n);
   in.vec(ps.kind, n);
   in.vec(ps.id, n);
+  ps.freeIds.resize(in.peekLength());
+  in.vec(ps.freeIds, ps.freeIds.size());
+  ps.nextId = in.pod<std::uint32_t>();
   for (auto nf = in.pod<std::uint64_t>(); nf > 0; --nf) {
     const std::string name = in.str();
     std::vector<double>* f = ps.extra.find(name);

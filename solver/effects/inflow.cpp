@@ -1,0 +1,122 @@
+// Inflow of a discharge Q0 through an inlet by particle recycling (paper section 6, after Shakibaeinia &
+// Jin; METHOD.md B7). Per unit width q = Q0 / b. Upstream of the inlet line x_in lies a buffer of `layers`
+// columns of n_z = depth/dr particles (kind "buffer"), moving at U_in = q / (n_z dr), so that exactly
+// q = n_z dr U_in enters whatever the lattice rounding of the depth. Buffer particles keep their velocity
+// while their density follows the continuity equation, so the buffer pushes like a piston against the
+// reservoir it fills. A buffer particle that crosses x_in becomes fluid; each time the buffer has advanced
+// dr a new column enters at its upstream end, at the hydrostatic density of the inlet depth
+// (rho0 (1 + rho0 g (depth - z) / B)^(1/gamma), DualSPHysics "imposerhop" mode 1), with the ids of
+// particles the outflow removed (ParticleSet::freeIds). With `layers` >= ceil(2h/dr) + 1 a fluid
+// particle at the inlet always sees a full kernel support (4 at h = 1.2 dr; DualSPHysics uses 6-8).
+// State kept across restarts: the position of the upstream column and the mass that entered.
+#include <cmath>
+#include <istream>
+#include <ostream>
+
+#include "effects/registry.hpp"
+
+namespace sedsph {
+
+namespace {
+
+/// L/s to m^3/s.
+constexpr double kLitresPerCubicMetre = 1000.0;
+
+class Inflow final : public Effect {
+ public:
+  struct Config {
+    std::uint8_t phase;
+    double q;        // m^2/s, per unit width
+    double xIn;      // m, inlet line
+    double zBottom;  // m, channel bed at the inlet
+    double depth;    // m, inlet depth
+    int layers;      // buffer columns
+    double start;    // s
+  };
+  explicit Inflow(Config c) : c_(c) {}
+  std::string_view name() const override { return "inflow"; }
+  Stage stage() const override { return Stage::PostStep; }
+
+  void start(StepContext& ctx) override {
+    nz_ = static_cast<int>(std::floor(c_.depth / ctx.k.dr + 1e-9));
+    velocity_ = c_.q / (nz_ * ctx.k.dr);
+    upstream_ = c_.xIn - (c_.layers - 0.5) * ctx.k.dr;
+    for (int l = 0; l < c_.layers; ++l) addColumn(ctx, c_.xIn - (l + 0.5) * ctx.k.dr, false);
+  }
+
+  void apply(StepContext& ctx) override {
+    ParticleSet& ps = ctx.ps;
+    const bool flowing = ctx.t >= c_.start;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.kind[i] != Kind::Buffer || ps.phase[i] != c_.phase) continue;
+      ps.vx[i] = flowing ? velocity_ : 0.0;
+      if (ps.x[i] >= c_.xIn) {
+        ps.kind[i] = Kind::Fluid;
+        massIn_ += ps.m[i];
+      }
+    }
+    if (!flowing) return;
+    upstream_ += velocity_ * ctx.dt;
+    while (upstream_ > c_.xIn - (c_.layers - 1.5) * ctx.k.dr) {
+      upstream_ -= ctx.k.dr;
+      addColumn(ctx, upstream_, true);
+    }
+  }
+
+  void save(std::ostream& os) const override {
+    os.write(reinterpret_cast<const char*>(&upstream_), sizeof upstream_);
+    os.write(reinterpret_cast<const char*>(&massIn_), sizeof massIn_);
+  }
+  void load(std::istream& is) override {
+    is.read(reinterpret_cast<char*>(&upstream_), sizeof upstream_);
+    is.read(reinterpret_cast<char*>(&massIn_), sizeof massIn_);
+  }
+  void report(EffectReport& r) const override {
+    r.values.emplace_back("inflow_velocity_m_per_s", velocity_);
+    r.values.emplace_back("inflow_mass_in_kg_per_m", massIn_);
+  }
+
+ private:
+  void addColumn(StepContext& ctx, double x, bool moving) {
+    const Phase& ph = ctx.phases[c_.phase];
+    const double g = std::abs(ctx.k.gz), dr = ctx.k.dr;
+    for (int k = 0; k < nz_; ++k) {
+      const double z = c_.zBottom + (k + 0.5) * dr;
+      const double rho = ph.density(ph.rho0 * g * (c_.depth - (z - c_.zBottom)));
+      const std::size_t i = ctx.ps.add(x, z, Kind::Buffer, c_.phase, rho * dr * dr, rho);
+      ctx.ps.mu[i] = ph.rho0 * ph.nu;
+      ctx.ps.vx[i] = moving ? velocity_ : 0.0;
+      ctx.ps.p[i] = ph.pressure(rho);
+    }
+  }
+
+  Config c_;
+  int nz_ = 0;
+  double velocity_ = 0.0;   // m/s
+  double upstream_ = 0.0;   // m, x of the most upstream buffer column
+  double massIn_ = 0.0;     // kg per m of width
+};
+
+}  // namespace
+
+std::unique_ptr<Effect> makeInflow(const EffectBuild& b) {
+  const std::string phase = b.params.string("phase");
+  const int idx = b.scene.phaseIndex(phase);
+  if (idx < 0) b.params.fail("phase", "phase '" + phase + "' is not defined; phases: " + b.scene.phaseList());
+  Inflow::Config c{};
+  c.phase = static_cast<std::uint8_t>(idx);
+  const double q0 = b.params.positive("discharge_lps") / kLitresPerCubicMetre;  // Q0, m^3/s
+  c.q = q0 / b.params.positive("channel_width");
+  c.xIn = b.params.number("x");
+  c.zBottom = b.params.number("z_bottom", 0.0);
+  c.depth = b.params.positive("depth");
+  if (c.depth < b.scene.dr) b.params.fail("depth", "must hold at least one particle (>= dr)");
+  c.layers = static_cast<int>(b.params.integer("layers", 4));
+  const int minimum = static_cast<int>(std::ceil(2.0 * b.scene.hOverDr)) + 1;
+  if (c.layers < minimum)
+    b.params.fail("layers", "must be >= ceil(2 h / dr) + 1 = " + std::to_string(minimum) + " (a full kernel support)");
+  c.start = b.params.number("start", 0.0);
+  return std::make_unique<Inflow>(c);
+}
+
+}  // namespace sedsph
