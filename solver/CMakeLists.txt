@@ -42,3 +42,7 @@ target_link_libraries(sedsph
 
 add_executable(sph-solve app/sph_solve.cpp)
 target_link_libraries(sph-solve PRIVATE sedsph CLI11::CLI11)
+
+# The benchmark (issue 6): particle-steps per second; not a test.
+add_executable(sph-bench app/sph_bench.cpp)
+target_link_libraries(sph-bench PRIVATE sedsph CLI11::CLI11)

@@ -2,6 +2,7 @@
 // 2D smoothing kernels with support 2h: the cubic spline of paper eq 5 (Monaghan & Lattanzio 1985, as
 // in Shao & Lo 2003) and the Wendland C2 kernel (Wendland 1995; the DualSPHysics 2D default).
 // w(r) is W(r, h) in 1/m^2; f(r) = (dW/dr) / r in 1/m^4, so that grad_i W_ij = f(r_ij) * (r_i - r_j).
+#include <algorithm>
 #include <string_view>
 
 #include "core/constants.hpp"
@@ -29,6 +30,26 @@ class Kernel {
     const double a = 1.0 - 0.5 * q;
     return alpha_ * a * a * a * a * (2.0 * q + 1.0);
   }
+
+  /// W and F together, without branches, for the hot loops: the cubic spline as
+  /// alpha (0.25 a^3 - b^3) with a = max(2 - q, 0), b = max(1 - q, 0) (the same polynomial as eq 5 on
+  /// both pieces), Wendland C2 with a = max(1 - q/2, 0). `q > 0`: distinct particles.
+  template <KernelType T>
+  static void evaluate(double r, double invH, double alpha, double alphaOverH2, double& w, double& f) {
+    const double q = r * invH;
+    if constexpr (T == KernelType::CubicSpline) {
+      const double a = std::max(2.0 - q, 0.0), b = std::max(1.0 - q, 0.0);
+      w = alpha * (0.25 * a * a * a - b * b * b);
+      f = alphaOverH2 * (3.0 * b * b - 0.75 * a * a) / std::max(q, 1e-12);
+    } else {
+      const double a = std::max(1.0 - 0.5 * q, 0.0), a3 = a * a * a;
+      w = alpha * a3 * a * (2.0 * q + 1.0);
+      f = alphaOverH2 * (-5.0 * a3);
+    }
+  }
+  double invH() const { return invH_; }
+  double alpha() const { return alpha_; }
+  double alphaOverH2() const { return alphaOverH2_; }
 
   double f(double r) const {
     const double q = r * invH_;

@@ -17,8 +17,8 @@ constexpr std::size_t kFirstGuessPerParticle = 32;
 
 std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, const Kernel& kernel, Neighbours& out,
                                        std::size_t lo, std::size_t hi, std::size_t base,
-                                       std::size_t capacity) const {
-  const double support2 = kernel.support() * kernel.support();
+                                       std::size_t capacity, double radius) const {
+  const double radius2 = radius * radius;
   const auto sorted = cells_.sorted();
   const int nx = cells_.nx(), nz = cells_.nz();
   std::size_t at = base;
@@ -39,7 +39,7 @@ std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, const Kernel& kern
         if (j == i || (boundaryI && ps.isBoundary(j))) continue;
         const double rx = xi - ps.x[j], rz = zi - ps.z[j];
         const double r2 = rx * rx + rz * rz;
-        if (r2 >= support2) continue;
+        if (r2 >= radius2) continue;
         ++found;
         if (at >= limit) continue;  // overflow: keep counting, the caller rebuilds with more room
         const double r = std::sqrt(r2);
@@ -56,9 +56,48 @@ std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, const Kernel& kern
   return found;
 }
 
-void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbours& out) {
+namespace {
+template <KernelType T>
+void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out) {
+  const double invH = kernel.invH(), alpha = kernel.alpha(), alphaOverH2 = kernel.alphaOverH2();
+  const double* __restrict x = ps.x.data();
+  const double* __restrict z = ps.z.data();
+  const std::uint32_t* __restrict js = out.j.data();
+  double* __restrict rxs = out.rx.data();
+  double* __restrict rzs = out.rz.data();
+  double* __restrict ws = out.w.data();
+  double* __restrict fs = out.f.data();
+  const auto n = static_cast<std::ptrdiff_t>(ps.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const double xi = x[i], zi = z[i];
+    const std::uint32_t kBegin = out.begin[i], kEnd = out.end[i];
+#pragma omp simd
+    for (std::uint32_t k = kBegin; k < kEnd; ++k) {
+      const std::uint32_t j = js[k];
+      const double rx = xi - x[j], rz = zi - z[j];
+      double w, f;
+      Kernel::evaluate<T>(std::sqrt(rx * rx + rz * rz), invH, alpha, alphaOverH2, w, f);  // 0 beyond the support
+      rxs[k] = rx;
+      rzs[k] = rz;
+      ws[k] = w;
+      fs[k] = f;
+    }
+  }
+}
+}  // namespace
+
+void NeighbourSearch::refresh(const ParticleSet& ps, const Kernel& kernel, Neighbours& out) {
+  if (kernel.type() == KernelType::CubicSpline)
+    refreshRows<KernelType::CubicSpline>(ps, kernel, out);
+  else
+    refreshRows<KernelType::WendlandC2>(ps, kernel, out);
+}
+
+void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, double skin) {
   const std::size_t n = ps.size();
-  cells_.rebuild(ps.x, ps.z, kernel.support());
+  out.radius = kernel.support() + skin;
+  cells_.rebuild(ps.x, ps.z, out.radius);
   out.begin.resize(n);
   out.end.resize(n);
   const auto nt = static_cast<std::size_t>(omp_get_max_threads());
@@ -78,7 +117,7 @@ void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbo
 #pragma omp parallel for schedule(static, 1) reduction(|| : overflow)
     for (std::size_t t = 0; t < nt; ++t) {
       const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
-      found[t] = fillBlock(ps, kernel, out, lo, hi, base[t], capacity_[t]);
+      found[t] = fillBlock(ps, kernel, out, lo, hi, base[t], capacity_[t], out.radius);
       overflow = overflow || found[t] > capacity_[t];
     }
     for (std::size_t t = 0; t < nt; ++t)

@@ -13,7 +13,8 @@ namespace sedsph {
 /// Rows of pairs: the neighbours of particle i are k in [begin[i], end[i]), j[k] their indices, in a
 /// fixed order (cells row by row, then particle index), whatever the thread count. Rows of different
 /// threads' blocks may be separated by unused slots. Self pairs and boundary-boundary pairs (which no
-/// effect uses) are left out.
+/// effect uses) are left out. The list holds every pair closer than `radius` = support + skin when it
+/// was built; a pair beyond the support has w = f = 0, so it adds exactly nothing to any sum.
 struct Neighbours {
   std::vector<std::uint32_t> begin, end;  // size n
   std::vector<std::uint32_t> j;
@@ -21,18 +22,22 @@ struct Neighbours {
   std::vector<double> w;                  // W(|r_ij|), 1/m^2
   std::vector<double> f;                  // (dW/dr)/r so that grad_i W_ij = f * r_ij, 1/m^4
   std::size_t pairs = 0;                  // number of listed pairs
+  double radius = 0.0;                    // m, list radius at the last build
 };
 
 class NeighbourSearch {
  public:
-  /// Rebuilds the cell list and the pairs for the current positions.
-  void build(const ParticleSet& ps, const Kernel& kernel, Neighbours& out);
+  /// Rebuilds the cell list and the pairs closer than support + skin for the current positions.
+  void build(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, double skin = 0.0);
+  /// Recomputes r_ij, W and F of the listed pairs for the current positions (same particles, same
+  /// order as the last build). Exact as long as no pair has closed in by more than the skin.
+  static void refresh(const ParticleSet& ps, const Kernel& kernel, Neighbours& out);
 
  private:
   /// Fills the rows of particles [lo, hi) from slot `base` on, writing at most `capacity` pairs;
   /// returns the number of pairs found (which may exceed the capacity).
   std::size_t fillBlock(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, std::size_t lo,
-                        std::size_t hi, std::size_t base, std::size_t capacity) const;
+                        std::size_t hi, std::size_t base, std::size_t capacity, double radius) const;
 
   CellList cells_;
   std::vector<std::size_t> capacity_;  // per thread block, from the previous build

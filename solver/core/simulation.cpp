@@ -63,13 +63,16 @@ void Simulation::runStage(Stage stage, StepContext& ctx, bool checkEach, std::st
   }
 }
 
-std::string Simulation::evaluate(double t, double dt, bool checkEach) {
+std::string Simulation::evaluate(double t, double dt, bool checkEach, Neighbourhood neighbourhood) {
   std::string culprit;
   gradient_.invalidate();
   StepContext ctx{ps_, nb_, kernel_, phases_, k_, t, dt, &gradient_};
   runStage(Stage::Kinematics, ctx, checkEach, culprit);
   const auto t0 = Clock::now();
-  search_.build(ps_, kernel_, nb_);
+  if (neighbourhood == Neighbourhood::kMidStep && nb_.begin.size() == ps_.size())
+    NeighbourSearch::refresh(ps_, kernel_, nb_);
+  else
+    search_.build(ps_, kernel_, nb_, neighbourSkin());
   neighbourSeconds_ += since(t0);
   std::fill(ps_.ax.begin(), ps_.ax.end(), 0.0);
   std::fill(ps_.az.begin(), ps_.az.end(), 0.0);
@@ -107,6 +110,18 @@ TimeStepLimit Simulation::chooseDt(double t) const {
   for (const auto& e : effects_)
     if (auto lim = e->maxDt(ctx); lim && lim->dt < best.dt) best = *lim;
   return best;
+}
+
+double Simulation::neighbourSkin() const {
+  /// Slack on the bound, relative, so that round-off in the step cannot lose a pair. Dimensionless.
+  constexpr double kSkinMargin = 0.05;
+  double v2max = 0.0;
+  const auto n = static_cast<std::ptrdiff_t>(ps_.size());
+#pragma omp parallel for schedule(static) reduction(max : v2max)
+  for (std::ptrdiff_t i = 0; i < n; ++i) v2max = std::max(v2max, ps_.vx[i] * ps_.vx[i] + ps_.vz[i] * ps_.vz[i]);
+  const double vmax = std::sqrt(v2max);
+  const double dtMax = scene_.time.fixedDt ? *scene_.time.fixedDt : scene_.time.cfl * k_.h / (k_.c0 + vmax);
+  return (1.0 + kSkinMargin) * dtMax * vmax + 1e-9 * k_.h;
 }
 
 void Simulation::sortByCell() {

@@ -27,7 +27,11 @@ class Simulation {
   /// Rates (ax, az, drho) for the current positions at time t: kinematics, neighbour search,
   /// closures, boundary, forces. With `checkEach`, returns the name of the first effect after
   /// which some particle holds a non-finite value (the watchdog's diagnosis), else "".
-  std::string evaluate(double t, double dt, bool checkEach = false);
+  /// The neighbour list is built with a skin that covers the whole step (kStepStart), and the
+  /// corrector's evaluation only refreshes its geometry (kMidStep): one search per step.
+  enum class Neighbourhood { kStepStart, kMidStep };
+  std::string evaluate(double t, double dt, bool checkEach = false,
+                       Neighbourhood neighbourhood = Neighbourhood::kStepStart);
   /// Runs the post-step effects (inflow, outflow, events) after a completed step.
   void postStep(double t, double dt);
   /// The stable step for the state last evaluated: min over the acoustic CFL limit, the force
@@ -35,6 +39,10 @@ class Simulation {
   TimeStepLimit chooseDt(double t) const;
   /// Reorders all particles by cell (memory locality for the neighbour loops).
   void sortByCell();
+  /// A bound on how much closer two particles can come within the coming step: dt_max |u|max, with
+  /// dt_max the fixed dt or the acoustic limit cfl h / (c0 + |u|max), which every step respects
+  /// (the predictor moves particles by dt/2 u^n, so pairs close by at most dt_max |u|max).
+  double neighbourSkin() const;
 
   ParticleSet& particles() { return ps_; }
   const ParticleSet& particles() const { return ps_; }

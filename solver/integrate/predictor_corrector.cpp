@@ -41,7 +41,7 @@ TimeStepLimit PredictorCorrector::step(Simulation& sim, double t, double maxDt, 
     ps.vz[i] += half * ps.az[i];
   }
 
-  sim.evaluate(t + half, dt);
+  sim.evaluate(t + half, dt, false, Simulation::Neighbourhood::kMidStep);
 
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {

@@ -1,0 +1,81 @@
+// sph-bench: particle-steps per second of a scene (default cases/dam_break_dry), after a warm-up,
+// for each thread count asked, with the share of each effect and of the neighbour search.
+//   sph-bench [SCENE...] [--steps N] [--warmup N] [--threads 1,2]
+#include <CLI/CLI.hpp>
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "core/simulation.hpp"
+#include "integrate/predictor_corrector.hpp"
+#include "io/scene_reader.hpp"
+
+namespace {
+
+struct Figures {
+  double seconds = 0.0, neighbourSeconds = 0.0;
+  double pairs = 0.0;  // mean pairs per evaluation
+  std::vector<sedsph::EffectTiming> effects;
+};
+
+Figures measure(const std::string& scenePath, int threads, int warmup, int steps) {
+  omp_set_num_threads(threads);
+  sedsph::Simulation sim(sedsph::readScene(scenePath));
+  sedsph::PredictorCorrector pc;
+  const int sortEvery = sim.scene().time.sortInterval;
+  double t = 0.0;
+  long step = 0;
+  auto advance = [&](int n) {
+    for (int k = 0; k < n; ++k, ++step) t += pc.step(sim, t, 1e30, step % sortEvery == 0, false).dt;
+  };
+  advance(warmup);
+  const auto before = sim.timings();
+  const double nbBefore = sim.neighbourSeconds();
+  const auto t0 = std::chrono::steady_clock::now();
+  advance(steps);
+  Figures f;
+  f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  f.neighbourSeconds = sim.neighbourSeconds() - nbBefore;
+  f.effects = sim.timings();
+  for (std::size_t e = 0; e < f.effects.size(); ++e) f.effects[e].seconds -= before[e].seconds;
+  f.pairs = static_cast<double>(sim.neighbours().pairs);
+  std::printf("%-40s threads %d: %zu particles, %d steps, %.3f s wall, %.3g particle-steps/s, %.3g pairs/s\n",
+              scenePath.c_str(), threads, sim.particles().size(), steps, f.seconds,
+              static_cast<double>(sim.particles().size()) * steps / f.seconds,
+              2.0 * f.pairs * steps / f.seconds);  // two evaluations per step
+  double accounted = f.neighbourSeconds;
+  for (const auto& e : f.effects) accounted += e.seconds;
+  std::printf("    %-22s %5.1f %%\n", "neighbour search", 100.0 * f.neighbourSeconds / f.seconds);
+  for (const auto& e : f.effects) std::printf("    %-22s %5.1f %%\n", e.name.c_str(), 100.0 * e.seconds / f.seconds);
+  std::printf("    %-22s %5.1f %%\n", "integrator and rest", 100.0 * (f.seconds - accounted) / f.seconds);
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> scenes{"cases/dam_break_dry/scene.toml", "cases/dam_break_dry/dualsphysics.toml"};
+  int steps = 200, warmup = 20;
+  std::vector<int> threads{1, 2};
+  CLI::App app{"sedsph benchmark: particle-steps per second (not a test; see README, Performance)"};
+  app.add_option("scenes", scenes, "scene files (default: the dry dam break, paper and DualSPHysics settings)");
+  app.add_option("--steps", steps, "measured steps (default 200)");
+  app.add_option("--warmup", warmup, "steps before measuring (default 20)");
+  app.add_option("--threads", threads, "thread counts (default 1,2)")->delimiter(',');
+  CLI11_PARSE(app, argc, argv);
+  try {
+    for (const auto& s : scenes) {
+      double one = 0.0;
+      for (int t : threads) {
+        const Figures f = measure(s, t, warmup, steps);
+        if (t == 1) one = f.seconds;
+        if (t > 1 && one > 0.0) std::printf("    speed-up %d threads / 1 thread: %.2f\n", t, one / f.seconds);
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sph-bench: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
