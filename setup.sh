@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # sedsph set-up on Debian 12: installs the Debian packages that are missing, builds (Release) and then
 #   ./setup.sh run     runs the main job on its default case and prints the .pvd to open in ParaView
-#   ./setup.sh test    runs the whole test suite (this is what CI runs)
+#   ./setup.sh test    runs the whole test suite (this is what CI runs); tests labelled `slow` (long runs of
+#                      the paper's ordering claims) only with SEDSPH_SLOW=1
 #   ./setup.sh build   only installs and builds
 # Idempotent: packages already present are skipped, the build is incremental.
 set -euo pipefail
@@ -43,5 +44,8 @@ install_missing
 build
 case "$mode" in
   run)  exec scripts/main-job "$BUILD_DIR" ;;
-  test) cd "$BUILD_DIR" && exec ctest --output-on-failure -j "$JOBS" ;;
+  test)
+    cd "$BUILD_DIR"
+    if [ "${SEDSPH_SLOW:-0}" = 1 ]; then exec ctest --output-on-failure -j "$JOBS"; fi
+    exec ctest --output-on-failure -j "$JOBS" -LE slow ;;
 esac

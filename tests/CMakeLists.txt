@@ -31,6 +31,8 @@ sedsph_test(core_tests unit
   core/eos_test.cpp
   core/geometry_test.cpp
   core/initial_state_test.cpp)
+sedsph_test(integrate_tests cases
+  integrate/neighbour_reuse_test.cpp)
 sedsph_test(io_tests io
   io/vtu_roundtrip_test.cpp
   io/scene_errors_test.cpp)

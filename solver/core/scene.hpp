@@ -73,6 +73,7 @@ struct Scene {
   double dr = 0.01;      // m
   double hOverDr = 1.2;
   KernelType kernel = KernelType::CubicSpline;
+  bool neighboursPerStep = true;  // one search per step with a skin; false: one per force evaluation
   Vec2 gravity{0.0, -9.81};  // m/s^2
   EosSpec eos;
   InitialPressure initialPressure = InitialPressure::Hydrostatic;

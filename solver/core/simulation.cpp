@@ -69,10 +69,10 @@ std::string Simulation::evaluate(double t, double dt, bool checkEach, Neighbourh
   StepContext ctx{ps_, nb_, kernel_, phases_, k_, t, dt, &gradient_};
   runStage(Stage::Kinematics, ctx, checkEach, culprit);
   const auto t0 = Clock::now();
-  if (neighbourhood == Neighbourhood::kMidStep && nb_.begin.size() == ps_.size())
+  if (neighbourhood == Neighbourhood::kMidStep && scene_.neighboursPerStep && nb_.begin.size() == ps_.size())
     NeighbourSearch::refresh(ps_, kernel_, nb_);
   else
-    search_.build(ps_, kernel_, nb_, neighbourSkin());
+    search_.build(ps_, kernel_, nb_, scene_.neighboursPerStep ? neighbourSkin() : 0.0);
   neighbourSeconds_ += since(t0);
   std::fill(ps_.ax.begin(), ps_.ax.end(), 0.0);
   std::fill(ps_.az.begin(), ps_.az.end(), 0.0);

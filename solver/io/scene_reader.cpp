@@ -48,6 +48,7 @@ void readResolution(const Params& root, Scene& s) {
   s.hOverDr = r.positive("h_over_dr", constants::kPaperHOverDr);
   const std::string k = r.choice("kernel", {"cubic_spline", "wendland_c2"}, "cubic_spline");
   s.kernel = parseKernelType(k);
+  s.neighboursPerStep = r.choice("neighbour_search", {"per_step", "per_evaluation"}, "per_step") == "per_step";
   r.finish();
 }
 
