@@ -32,6 +32,7 @@ sedsph_test(core_tests unit
   core/geometry_test.cpp
   core/initial_state_test.cpp)
 sedsph_test(integrate_tests cases
+  integrate/motion_test.cpp
   integrate/neighbour_reuse_test.cpp)
 sedsph_test(io_tests io
   io/vtu_roundtrip_test.cpp
@@ -46,6 +47,11 @@ sedsph_test(case_tests cases
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/extract/CMakeLists.txt)
   add_subdirectory(extract)
 endif()
+
+# The paper's ordering claims on the embankment breach at dr = 0.01 m: an hour of runs, label "slow".
+sedsph_test(slow_tests slow slow/breach_ordering_test.cpp)
+target_compile_definitions(slow_tests PRIVATE EXTRACT_PROFILE_EXE="$<TARGET_FILE:extract-profile>")
+add_dependencies(slow_tests extract-profile)
 
 # The 38 mm dam break against the digitised profiles: a coarse run (fixture), then extract's comparison.
 if(TARGET extract_tests)

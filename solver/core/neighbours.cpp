@@ -19,6 +19,7 @@ std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, const Kernel& kern
                                        std::size_t lo, std::size_t hi, std::size_t base,
                                        std::size_t capacity, double radius) const {
   const double radius2 = radius * radius;
+  const double eta2 = constants::kViscousEta2OverH2 * kernel.h() * kernel.h();
   const auto sorted = cells_.sorted();
   const int nx = cells_.nx(), nz = cells_.nz();
   std::size_t at = base;
@@ -48,6 +49,7 @@ std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, const Kernel& kern
         out.rz[at] = rz;
         out.w[at] = kernel.w(r);
         out.f[at] = kernel.f(r);
+        out.fv[at] = out.f[at] / (r2 + eta2);
         ++at;
       }
     }
@@ -67,6 +69,8 @@ void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out) {
   double* __restrict rzs = out.rz.data();
   double* __restrict ws = out.w.data();
   double* __restrict fs = out.f.data();
+  double* __restrict fvs = out.fv.data();
+  const double eta2 = constants::kViscousEta2OverH2 * kernel.h() * kernel.h();
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -75,13 +79,14 @@ void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out) {
 #pragma omp simd
     for (std::uint32_t k = kBegin; k < kEnd; ++k) {
       const std::uint32_t j = js[k];
-      const double rx = xi - x[j], rz = zi - z[j];
+      const double rx = xi - x[j], rz = zi - z[j], r2 = rx * rx + rz * rz;
       double w, f;
-      Kernel::evaluate<T>(std::sqrt(rx * rx + rz * rz), invH, alpha, alphaOverH2, w, f);  // 0 beyond the support
+      Kernel::evaluate<T>(std::sqrt(r2), invH, alpha, alphaOverH2, w, f);  // 0 beyond the support
       rxs[k] = rx;
       rzs[k] = rz;
       ws[k] = w;
       fs[k] = f;
+      fvs[k] = f / (r2 + eta2);
     }
   }
 }
@@ -110,7 +115,7 @@ void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbo
     std::vector<std::size_t> base(nt + 1, 0);
     for (std::size_t t = 0; t < nt; ++t) base[t + 1] = base[t] + capacity_[t];
     if (out.j.size() < base[nt]) {
-      for (auto* v : {&out.rx, &out.rz, &out.w, &out.f}) v->resize(base[nt]);
+      for (auto* v : {&out.rx, &out.rz, &out.w, &out.f, &out.fv}) v->resize(base[nt]);
       out.j.resize(base[nt]);
     }
     bool overflow = false;

@@ -21,6 +21,7 @@ struct Neighbours {
   std::vector<double> rx, rz;             // r_ij = r_i - r_j, m
   std::vector<double> w;                  // W(|r_ij|), 1/m^2
   std::vector<double> f;                  // (dW/dr)/r so that grad_i W_ij = f * r_ij, 1/m^4
+  std::vector<double> fv;                 // f / (|r_ij|^2 + 0.01 h^2), the viscous terms' factor (eq 7), 1/m^6
   std::size_t pairs = 0;                  // number of listed pairs
   double radius = 0.0;                    // m, list radius at the last build
 };

@@ -24,6 +24,9 @@ struct ParticleSet {
   std::vector<double> p, mu;
   // Rates filled by the force effects: acceleration m/s^2, density rate kg/m^3/s.
   std::vector<double> ax, az, drho;
+  // Volume m/rho, m^2 per unit depth: derived, refreshed at the start of every force evaluation so the
+  // pair loops multiply instead of divide.
+  std::vector<double> vol;
   std::vector<std::uint8_t> phase;    // index into the scene's phases; kNoPhase for boundaries
   std::vector<Kind> kind;
   std::vector<std::uint8_t> body;     // 0 = fixed boundary or fluid; k > 0 = moving wall body k

@@ -74,9 +74,12 @@ std::string Simulation::evaluate(double t, double dt, bool checkEach, Neighbourh
   else
     search_.build(ps_, kernel_, nb_, scene_.neighboursPerStep ? neighbourSkin() : 0.0);
   neighbourSeconds_ += since(t0);
-  std::fill(ps_.ax.begin(), ps_.ax.end(), 0.0);
-  std::fill(ps_.az.begin(), ps_.az.end(), 0.0);
-  std::fill(ps_.drho.begin(), ps_.drho.end(), 0.0);
+  const auto n = static_cast<std::ptrdiff_t>(ps_.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    ps_.ax[i] = ps_.az[i] = ps_.drho[i] = 0.0;
+    ps_.vol[i] = ps_.m[i] / ps_.rho[i];
+  }
   runStage(Stage::Closure, ctx, checkEach, culprit);
   runStage(Stage::Boundary, ctx, checkEach, culprit);
   runStage(Stage::Rheology, ctx, checkEach, culprit);

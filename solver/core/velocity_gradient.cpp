@@ -17,7 +17,7 @@ void VelocityGradient::compute(const ParticleSet& ps, const Neighbours& nb) {
       const bool wall = ps.isBoundary(j);
       const double uj = wall && gvx ? (*gvx)[j] : ps.vx[j];
       const double wj = wall && gvz ? (*gvz)[j] : ps.vz[j];
-      const double c = ps.m[j] / ps.rho[j] * nb.f[k];  // grad_i W_ij = f r_ij
+      const double c = ps.vol[j] * nb.f[k];  // grad_i W_ij = f r_ij
       const double du = uj - ps.vx[i], dw = wj - ps.vz[i];
       xx += c * du * nb.rx[k];
       xz += c * du * nb.rz[k];

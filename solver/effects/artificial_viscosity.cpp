@@ -19,8 +19,7 @@ class ArtificialViscosity final : public Effect {
   void apply(StepContext& ctx) override {
     ParticleSet& ps = ctx.ps;
     const Neighbours& nb = ctx.nb;
-    const double h = ctx.k.h, eta2 = constants::kViscousEta2OverH2 * h * h;
-    const double coef = alpha_ * ctx.k.c0 * h;
+    const double coef = alpha_ * ctx.k.c0 * ctx.k.h;
     const double wallVolume = ctx.k.wallVolume();
     const auto n = static_cast<std::ptrdiff_t>(ps.size());
 #pragma omp parallel for schedule(static)
@@ -32,12 +31,9 @@ class ArtificialViscosity final : public Effect {
         const std::uint32_t j = nb.j[k];
         const double vr = (ps.vx[i] - ps.vx[j]) * nb.rx[k] + (ps.vz[i] - ps.vz[j]) * nb.rz[k];
         if (vr >= 0.0) continue;
-        const bool wall = ps.isBoundary(j);
-        const double rhoj = wall ? rhoi : ps.rho[j];
-        const double mj = wall ? rhoi * wallVolume : ps.m[j];
-        const double r2 = nb.rx[k] * nb.rx[k] + nb.rz[k] * nb.rz[k];
-        const double pi = -coef * vr / (r2 + eta2) / (0.5 * (rhoi + rhoj));
-        const double c = -mj * pi * nb.f[k];
+        // m_j / rho_ij with rho_ij = (rho_i + rho_j)/2; a wall acts as a particle of i's density, volume dr^2.
+        const double massOverRho = ps.isBoundary(j) ? wallVolume : 2.0 * ps.m[j] / (rhoi + ps.rho[j]);
+        const double c = massOverRho * coef * vr * nb.fv[k];  // -m_j Pi_ij F_ij, fv = F / (r^2 + eta^2)
         sx += c * nb.rx[k];
         sz += c * nb.rz[k];
       }

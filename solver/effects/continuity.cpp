@@ -24,7 +24,7 @@ class Continuity final : public Effect {
       for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) {
         const std::uint32_t j = nb.j[k];
         const double vdotr = (ps.vx[i] - ps.vx[j]) * nb.rx[k] + (ps.vz[i] - ps.vz[j]) * nb.rz[k];
-        sum += ps.m[j] / ps.rho[j] * vdotr * nb.f[k];
+        sum += ps.vol[j] * vdotr * nb.f[k];
       }
       ps.drho[i] += ps.rho[i] * sum;
     }

@@ -38,7 +38,7 @@ class DensityDiffusion final : public Effect {
         double drho = ps.rho[j] - rhoi;
         if (hydrostatic_) drho -= ph.rho0 * invC02 * -(gx * nb.rx[k] + gz * nb.rz[k]);  // -g.r_ij = |g|(z_i - z_j)
         // psi_ij . grad_i W_ij = 2 drho (r_ji . r_ij) f / r^2 = -2 drho f
-        sum += ps.m[j] / ps.rho[j] * (-2.0) * drho * nb.f[k];
+        sum += ps.vol[j] * (-2.0) * drho * nb.f[k];
       }
       ps.drho[i] += coef * sum;
     }

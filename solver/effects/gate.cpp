@@ -1,6 +1,7 @@
 // A gate: one wall body of the scene moved at constant velocity from `start` until it has travelled
 // `travel` metres (paper section 7.1: "the gate has been opened completely from above with a constant
 // speed of 1.5 m/s"). Sets the velocity of the body's particles; the integrator moves them.
+#include <algorithm>
 #include <cmath>
 
 #include "effects/registry.hpp"
@@ -18,8 +19,16 @@ class Gate final : public Effect {
 
   void apply(StepContext& ctx) override {
     ParticleSet& ps = ctx.ps;
-    const bool moving = ctx.t >= start_ && ctx.t < end_;
-    const double vx = moving ? v_[0] : 0.0, vz = moving ? v_[1] : 0.0;
+    // At the corrector's evaluation (t = midpoint, dt > 0) the velocity is the mean over the step, so that
+    // the position r + dt u lands exactly where the motion puts it even in the step where it starts or stops.
+    double share;
+    if (ctx.dt > 0.0) {
+      const double a = std::max(ctx.t - 0.5 * ctx.dt, start_), b = std::min(ctx.t + 0.5 * ctx.dt, end_);
+      share = std::max(b - a, 0.0) / ctx.dt;
+    } else {
+      share = ctx.t >= start_ && ctx.t < end_ ? 1.0 : 0.0;
+    }
+    const double vx = share * v_[0], vz = share * v_[1];
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (ps.body[i] != body_) continue;
       ps.vx[i] = vx;

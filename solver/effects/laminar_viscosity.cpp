@@ -24,31 +24,32 @@ class LaminarViscosity final : public Effect {
   void apply(StepContext& ctx) override {
     ParticleSet& ps = ctx.ps;
     const Neighbours& nb = ctx.nb;
-    const double eta2 = constants::kViscousEta2OverH2 * ctx.k.h * ctx.k.h;
     const double wallVolume = ctx.k.wallVolume();
     const std::vector<double>* wvx = ps.extra.find("wall_vx");
     const std::vector<double>* wvz = ps.extra.find("wall_vz");
     const auto n = static_cast<std::ptrdiff_t>(ps.size());
+    nu_.resize(ps.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) nu_[i] = ps.mu[i] / ps.rho[i];
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (ps.isBoundary(static_cast<std::size_t>(i))) continue;
-      const double rhoi = ps.rho[i], mui = ps.mu[i];
+      const double rhoi = ps.rho[i], mui = ps.mu[i], nui = nu_[i];
       double sx = 0.0, sz = 0.0;
       for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) {
         const std::uint32_t j = nb.j[k];
         const bool wall = ps.isBoundary(j);
-        const double rhoj = wall ? rhoi : ps.rho[j];
-        const double muj = wall ? mui : ps.mu[j];
-        const double mj = wall ? rhoi * wallVolume : ps.m[j];
-        double coef;
-        if (harmonic_) {
-          const double sum = mui + muj;
-          coef = sum > 0.0 ? mj * 4.0 * mui * muj / sum / (rhoi * rhoj) : 0.0;
+        double coef;  // per unit F_ij |r_ij|^2 / (|r_ij|^2 + eta^2)
+        if (wall) {   // a wall acts with i's own density and viscosity and volume dr^2
+          coef = 2.0 * wallVolume * (harmonic_ ? mui / rhoi : 2.0 * nui) / (harmonic_ ? 1.0 : 2.0);
+        } else if (harmonic_) {
+          const double muj = ps.mu[j], sum = mui + muj;
+          coef = sum > 0.0 ? ps.m[j] * 4.0 * mui * muj / sum / (rhoi * ps.rho[j]) : 0.0;
         } else {
-          coef = 2.0 * mj * (mui / rhoi + muj / rhoj) / (rhoi + rhoj);
+          coef = 2.0 * ps.m[j] * (nui + nu_[j]) / (rhoi + ps.rho[j]);
         }
         const double r2 = nb.rx[k] * nb.rx[k] + nb.rz[k] * nb.rz[k];
-        const double c = coef * nb.f[k] * r2 / (r2 + eta2);
+        const double c = coef * nb.fv[k] * r2;
         const double vxj = wall && wvx ? (*wvx)[j] : ps.vx[j];
         const double vzj = wall && wvz ? (*wvz)[j] : ps.vz[j];
         sx += c * (ps.vx[i] - vxj);
@@ -75,6 +76,7 @@ class LaminarViscosity final : public Effect {
  private:
   bool harmonic_;
   double viscousFactor_;
+  std::vector<double> nu_;  // mu / rho per particle, m^2/s (scratch, refilled every call)
 };
 
 }  // namespace

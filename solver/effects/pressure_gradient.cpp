@@ -30,7 +30,7 @@ class PressureGradient final : public Effect {
       const double pi = ps.p[i];
       for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) {
         const std::uint32_t j = nb.j[k];
-        const double c = ps.m[j] / ps.rho[j] * (pi + ps.p[j]) * nb.f[k];
+        const double c = ps.vol[j] * (pi + ps.p[j]) * nb.f[k];
         sx += c * nb.rx[k];
         sz += c * nb.rz[k];
       }
