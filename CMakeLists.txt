@@ -15,6 +15,8 @@ option(SEDSPH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SEDSPH_BUILD_EXTRACT "Build extract/ (needs CGAL)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt() need not set errno (nothing here reads it): without this the pair loops cannot be vectorised.
+add_compile_options(-fno-math-errno)
 if(SEDSPH_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-march=native)
 endif()

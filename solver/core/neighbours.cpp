@@ -15,11 +15,10 @@ constexpr double kCapacityHeadroom = 1.25;
 constexpr std::size_t kFirstGuessPerParticle = 32;
 }  // namespace
 
-std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, const Kernel& kernel, Neighbours& out,
+std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, Neighbours& out,
                                        std::size_t lo, std::size_t hi, std::size_t base,
                                        std::size_t capacity, double radius) const {
   const double radius2 = radius * radius;
-  const double eta2 = constants::kViscousEta2OverH2 * kernel.h() * kernel.h();
   const auto sorted = cells_.sorted();
   const int nx = cells_.nx(), nz = cells_.nz();
   std::size_t at = base;
@@ -43,14 +42,7 @@ std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, const Kernel& kern
         if (r2 >= radius2) continue;
         ++found;
         if (at >= limit) continue;  // overflow: keep counting, the caller rebuilds with more room
-        const double r = std::sqrt(r2);
-        out.j[at] = j;
-        out.rx[at] = rx;
-        out.rz[at] = rz;
-        out.w[at] = kernel.w(r);
-        out.f[at] = kernel.f(r);
-        out.fv[at] = out.f[at] / (r2 + eta2);
-        ++at;
+        out.j[at++] = j;            // geometry and kernel values follow in refresh()
       }
     }
     out.end[i] = static_cast<std::uint32_t>(std::min(at, limit));
@@ -122,7 +114,7 @@ void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbo
 #pragma omp parallel for schedule(static, 1) reduction(|| : overflow)
     for (std::size_t t = 0; t < nt; ++t) {
       const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
-      found[t] = fillBlock(ps, kernel, out, lo, hi, base[t], capacity_[t], out.radius);
+      found[t] = fillBlock(ps, out, lo, hi, base[t], capacity_[t], out.radius);
       overflow = overflow || found[t] > capacity_[t];
     }
     for (std::size_t t = 0; t < nt; ++t)
@@ -131,6 +123,7 @@ void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbo
   }
   out.pairs = 0;
   for (std::size_t f : found) out.pairs += f;
+  refresh(ps, kernel, out);
 }
 
 }  // namespace sedsph

@@ -35,10 +35,10 @@ class NeighbourSearch {
   static void refresh(const ParticleSet& ps, const Kernel& kernel, Neighbours& out);
 
  private:
-  /// Fills the rows of particles [lo, hi) from slot `base` on, writing at most `capacity` pairs;
-  /// returns the number of pairs found (which may exceed the capacity).
-  std::size_t fillBlock(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, std::size_t lo,
-                        std::size_t hi, std::size_t base, std::size_t capacity, double radius) const;
+  /// Lists the neighbours j of particles [lo, hi) from slot `base` on, at most `capacity` of them;
+  /// returns the number found (which may exceed the capacity).
+  std::size_t fillBlock(const ParticleSet& ps, Neighbours& out, std::size_t lo, std::size_t hi,
+                        std::size_t base, std::size_t capacity, double radius) const;
 
   CellList cells_;
   std::vector<std::size_t> capacity_;  // per thread block, from the previous build
