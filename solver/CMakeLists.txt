@@ -11,6 +11,7 @@ add_library(sedsph STATIC
   core/velocity_gradient.cpp
   core/watchdog.cpp
   effects/artificial_viscosity.cpp
+  effects/bingham_sediment.cpp
   effects/continuity.cpp
   effects/crossing_event.cpp
   effects/density_diffusion.cpp
@@ -22,6 +23,7 @@ add_library(sedsph STATIC
   effects/outflow.cpp
   effects/pressure_gradient.cpp
   effects/registry.cpp
+  effects/sps_turbulence.cpp
   effects/tait_eos.cpp
   effects/wall_boundary.cpp
   integrate/predictor_corrector.cpp

@@ -4,6 +4,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(SEDSPH_TEST_SCRATCH ${CMAKE_BINARY_DIR}/test-scratch)
+add_subdirectory(pvstate)   # ParaView states rendered headless (label pvstate)
+add_subdirectory(pipeline)  # study -> extraction -> report -> render on a tiny study (label pipeline)
 add_library(sedsph_test_support STATIC support/run_case.cpp)
 target_include_directories(sedsph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(sedsph_test_support PUBLIC GTest::gtest PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
@@ -65,3 +67,14 @@ if(TARGET extract_tests)
   set_tests_properties(DamBreakD38.AgainstTheExperiment PROPERTIES ENVIRONMENT SEDSPH_D38_RUN=${D38_RUN}
                        FIXTURES_REQUIRED d38_run LABELS "extract;cases")
 endif()
+sedsph_test(rheology_unit_tests unit
+  effects/bingham_closure_test.cpp
+  effects/sps_turbulence_test.cpp)
+sedsph_test(rheology_case_tests cases
+  effects/bingham_poiseuille_test.cpp
+  cases/granular_column_test.cpp
+  cases/rheology_effects_listed_test.cpp
+  cases/rheology_restart_test.cpp)
+sedsph_test(rheology_stability_tests stability
+  stability/sediment_bed_test.cpp
+  stability/jet_on_sediment_test.cpp)

@@ -37,6 +37,8 @@ std::unique_ptr<Effect> makeGate(const EffectBuild&);
 std::unique_ptr<Effect> makeTaitEos(const EffectBuild&);
 std::unique_ptr<Effect> makeFreeSurface(const EffectBuild&);
 std::unique_ptr<Effect> makeWallBoundary(const EffectBuild&);
+std::unique_ptr<Effect> makeSpsTurbulence(const EffectBuild&);
+std::unique_ptr<Effect> makeBinghamSediment(const EffectBuild&);
 std::unique_ptr<Effect> makeGravity(const EffectBuild&);
 std::unique_ptr<Effect> makePressureGradient(const EffectBuild&);
 std::unique_ptr<Effect> makeLaminarViscosity(const EffectBuild&);

@@ -37,6 +37,12 @@ TimeStepLimit PredictorCorrector::step(Simulation& sim, double t, double maxDt, 
     if (ps.isBoundary(static_cast<std::size_t>(i))) continue;
     ps.rho[i] += half * ps.drho[i];
     if (ps.kind[i] == Kind::Buffer) continue;  // inflow buffer: prescribed velocity
+    if (ps.rigid[i] == rigid::kFrozen) {       // frozen sediment: at rest where it stands
+      ps.x[i] = x0_[i];
+      ps.z[i] = z0_[i];
+      ps.vx[i] = ps.vz[i] = 0.0;
+      continue;
+    }
     ps.vx[i] += half * ps.ax[i];
     ps.vz[i] += half * ps.az[i];
   }
@@ -54,6 +60,12 @@ TimeStepLimit PredictorCorrector::step(Simulation& sim, double t, double maxDt, 
     if (ps.kind[i] == Kind::Buffer) {  // inflow buffer: moves at its prescribed velocity
       ps.x[i] = x0_[i] + dt * ps.vx[i];
       ps.z[i] = z0_[i] + dt * ps.vz[i];
+      continue;
+    }
+    if (ps.rigid[i] == rigid::kFrozen) {  // the flag of the corrector's evaluation decides the step
+      ps.x[i] = x0_[i];
+      ps.z[i] = z0_[i];
+      ps.vx[i] = ps.vz[i] = 0.0;
       continue;
     }
     const double vx1 = vx0_[i] + dt * ps.ax[i], vz1 = vz0_[i] + dt * ps.az[i];

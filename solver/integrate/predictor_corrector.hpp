@@ -3,8 +3,9 @@
 // midpoint form (METHOD.md B-extra 2), two force evaluations per step:
 //   predict  u^{n+1/2} = u^n + dt/2 a^n,   rho^{n+1/2} = rho^n + dt/2 D^n,   r^{n+1/2} = r^n + dt/2 u^n
 //   correct  u^{n+1} = u^n + dt a^{n+1/2}, rho^{n+1} = rho^n + dt D^{n+1/2},  r^{n+1} = r^n + dt (u^n + u^{n+1})/2
-// The position update is paper eq 13. Rigid sediment takes the same path with only its shear
-// acceleration (eqs 16-17), because pressure and gravity skip it. Wall bodies move kinematically with
+// The position update is paper eq 13. Rigid sediment (rigid::kShearOnly) takes the same path with only
+// its shear acceleration (eqs 16-17), because pressure and gravity skip it; frozen sediment
+// (rigid::kFrozen) stays where it is with zero velocity. Wall bodies move kinematically with
 // the velocity their motion effect sets; inflow-buffer particles move at their prescribed velocity while
 // their density follows the continuity equation (a piston that feels the reservoir it feeds).
 #include <vector>

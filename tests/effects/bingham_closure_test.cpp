@@ -1,0 +1,260 @@
+// The bingham_sediment closure on prescribed states (a Simulation built from a scene string, velocities and
+// pressures set by hand, one evaluation): regularisation, the switch and eq 11, the analytic Poiseuille
+// field, the effective stress with its pore pressure, and the scene errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/simulation.hpp"
+#include "io/scene_reader.hpp"
+
+namespace sedsph {
+namespace {
+
+constexpr double kG = 9.81, kDr = 0.01, kRhoS = 2650.0, kRhoW = 1000.0, kMu0 = 0.6, kAlpha = 100.0;
+const double kSinPhi = std::sin(37.0 * 3.14159265358979323846 / 180.0);
+
+/// A 0.2 m x 0.1 m sand bed on a floor (dr = 0.01), optionally under 0.1 m of water; only the effects
+/// the closure needs (no equation of state: the pressures set by a test stay). `sand`: more sand keys.
+std::string bed(const std::string& sand, bool water) {
+  std::string s = R"(
+[resolution]
+dr = 0.01
+[phases.water]
+rho0 = 1000.0
+nu = 1e-6
+[phases.sand]
+rho0 = 2650.0
+mu = 0.6
+mu0 = 0.6
+phi_deg = 37.0
+alpha = 100.0
+)" + sand + R"(
+[fill.sand]
+phase = "sand"
+box = { min = [0.0, 0.0], max = [0.2, 0.1] }
+[wall.floor]
+polyline = [[-0.05, 0.0], [0.25, 0.0]]
+[effects.wall_boundary]
+[effects.bingham_sediment]
+phases = ["sand"]
+[time]
+end = 1.0
+output_interval = 1.0
+)";
+  if (water) s += "[fill.water]\nphase = \"water\"\nbox = { min = [0.0, 0.1], max = [0.2, 0.2] }\n";
+  return s;
+}
+
+Simulation make(const std::string& text) { return Simulation(sceneFromParams(Params::parseString(text, "bed.toml"))); }
+const std::vector<double>& field(Simulation& s, const char* name) { return *s.particles().extra.find(name); }
+bool isSand(const ParticleSet& ps, std::size_t i) { return ps.isFluid(i) && ps.phase[i] == 1; }
+
+TEST(BinghamClosure, ZeroStrainRateIsRigidAndFinite) {
+  // sigma' from the SPH pressure, which this test sets by hand (normal_stress = "pressure").
+  Simulation sim = make(bed("pore_pressure = \"none\"\nnormal_stress = \"pressure\"", false));
+  ParticleSet& ps = sim.particles();
+  sim.evaluate(0.0, 0.0);  // at rest, hydrostatic start: sigma' = p = the weight above
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!isSand(ps, i)) continue;
+    EXPECT_EQ(field(sim, "sqrt_II_E")[i], 0.0);
+    EXPECT_NEAR(field(sim, "sigma_eff")[i], ps.p[i], 1e-9 * ps.p[i]);
+    EXPECT_NEAR(field(sim, "tau_y")[i], ps.p[i] * kSinPhi, 1e-9 * ps.p[i]);
+    EXPECT_NE(ps.rigid[i], rigid::kFree);
+    EXPECT_EQ(field(sim, "yielded")[i], 0.0);
+    EXPECT_DOUBLE_EQ(ps.mu[i], (kAlpha + 1.0) * kMu0);  // the switch value, not tau_y / 0
+  }
+  // No normal stress (p = 0) or tension (p < 0, clamped: Chrono PR #767): tau_y = 0, a Newtonian mu0 at
+  // zero strain rate, where eq 11 alone would be 0/0.
+  for (double p : {0.0, -500.0}) {
+    for (std::size_t i = 0; i < ps.size(); ++i) ps.p[i] = ps.isFluid(i) ? p : ps.p[i];
+    sim.evaluate(0.0, 0.0);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (!isSand(ps, i)) continue;
+      EXPECT_EQ(field(sim, "sigma_eff")[i], 0.0);
+      EXPECT_EQ(field(sim, "tau_y")[i], 0.0);
+      EXPECT_EQ(ps.rigid[i], rigid::kFree);
+      EXPECT_EQ(ps.mu[i], kMu0);
+    }
+  }
+  // normal_stress = "overburden" (the default) takes sigma' from the weight above, whatever p says: a
+  // dry bed at rest stays rigid with sigma' = rho_s g d even where the pressure reads zero or tension.
+  {
+    Simulation ob = make(bed("pore_pressure = \"none\"", false));
+    ParticleSet& q = ob.particles();
+    for (std::size_t i = 0; i < q.size(); ++i) q.p[i] = q.isFluid(i) ? -500.0 : q.p[i];
+    ob.evaluate(0.0, 0.0);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      if (!isSand(q, i)) continue;
+      EXPECT_NEAR(field(ob, "sigma_eff")[i], kRhoS * kG * (0.1 - q.z[i]), 1e-9);
+      EXPECT_EQ(q.rigid[i], rigid::kFrozen);  // the default below_yield
+    }
+  }
+  // A strain rate at the edge of underflow: finite and within [mu0, (alpha + 1) mu0] both with and
+  // without a yield stress.
+  for (double p : {0.0, 1e-200, 500.0}) {
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (!ps.isFluid(i)) continue;
+      ps.p[i] = p;
+      ps.vx[i] = 1e-150 * ps.z[i];  // sqrt(II_E) ~ 5e-151 1/s, its square still a normal double
+    }
+    sim.evaluate(0.0, 0.0);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (!isSand(ps, i)) continue;
+      EXPECT_TRUE(std::isfinite(ps.mu[i]));
+      EXPECT_GE(ps.mu[i], kMu0);
+      EXPECT_LE(ps.mu[i], (kAlpha + 1.0) * kMu0);
+      EXPECT_GT(field(sim, "sqrt_II_E")[i], 0.0);
+      EXPECT_EQ(ps.rigid[i] != rigid::kFree, p > 1.0);  // the 1e-200 Pa stress is below the strain rate's
+    }
+  }
+}
+
+TEST(BinghamClosure, SwitchAndEquation11OnASimpleShear) {
+  // u = gdot z at rest pressure: sqrt(II_E) = gdot / 2 (eq 9), tau_y = sin(phi) rho g d grows with the
+  // depth d, so the switch sqrt(II_E) = tau_y / (2 alpha mu0) falls at d* = alpha mu0 gdot / (sin(phi) rho g).
+  Simulation sim = make(bed("pore_pressure = \"none\"\nnormal_stress = \"pressure\"", false));
+  ParticleSet& ps = sim.particles();
+  const double gdot = 13.0;  // 1/s: d* = 0.05 m, mid-depth
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.isFluid(i)) ps.vx[i] = gdot * ps.z[i];
+  sim.evaluate(0.0, 0.0);
+  int rigid = 0, yielded = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!isSand(ps, i) || ps.x[i] < 3 * kDr || ps.x[i] > 0.2 - 3 * kDr || ps.z[i] < 3 * kDr || ps.z[i] > 0.1 - 3 * kDr)
+      continue;
+    const double s = field(sim, "sqrt_II_E")[i], tau = field(sim, "tau_y")[i];
+    // 1.5 %: the SPH gradient of a linear field is M_zz = 0.991 of the true one on this lattice.
+    EXPECT_NEAR(s, 0.5 * gdot, 0.015 * 0.5 * gdot);
+    if (tau >= 2.0 * kAlpha * kMu0 * s) {
+      ++rigid;
+      EXPECT_NE(ps.rigid[i], rigid::kFree);
+      EXPECT_DOUBLE_EQ(ps.mu[i], (kAlpha + 1.0) * kMu0);
+    } else {
+      ++yielded;
+      EXPECT_EQ(ps.rigid[i], rigid::kFree);
+      EXPECT_NEAR(ps.mu[i], tau / (2.0 * s) + kMu0, 1e-12 * ps.mu[i]);  // eq 11
+      EXPECT_LT(ps.mu[i], (kAlpha + 1.0) * kMu0);                      // bounded at the switch
+    }
+    const double depth = 0.1 - ps.z[i], dStar = kAlpha * kMu0 * gdot / (kSinPhi * kRhoS * kG);
+    if (std::abs(depth - dStar) > kDr) {
+      EXPECT_EQ(ps.rigid[i] != rigid::kFree, depth > dStar) << "depth " << depth;
+    }
+  }
+  EXPECT_GT(rigid, 20);
+  EXPECT_GT(yielded, 20);
+}
+
+TEST(BinghamClosure, AnalyticPoiseuilleFieldGivesThePlugAndTheStress) {
+  // The Bingham Poiseuille profile (constant tau_y, half gap H, driving gradient G) prescribed on a box:
+  // the closure must find the plug |y| < y0 (1 + 1/alpha) and the stress mu 2 sqrt(II_E) = G |y| outside.
+  const double H = 0.04, G = 1000.0, tauY = 16.0, y0 = tauY / G, zc = 0.05, dr = 0.002;
+  Simulation sim = make(R"(
+[resolution]
+dr = 0.002
+[phases.mud]
+rho0 = 1000.0
+mu = 1.0
+mu0 = 1.0
+yield = "constant"
+tau_y = 16.0
+pore_pressure = "none"
+[fill.mud]
+phase = "mud"
+box = { min = [0.0, 0.0], max = [0.04, 0.1] }
+[effects.bingham_sediment]
+phases = ["mud"]
+[time]
+end = 1.0
+output_interval = 1.0
+)");
+  ParticleSet& ps = sim.particles();
+  auto u = [&](double y) {  // continued beyond |y| = H by the same parabola
+    y = std::max(std::abs(y), y0);
+    return G / 2.0 * ((H * H - y * y) - 2.0 * y0 * (H - y));
+  };
+  for (std::size_t i = 0; i < ps.size(); ++i) ps.vx[i] = u(ps.z[i] - zc);
+  sim.evaluate(0.0, 0.0);
+  const double h = 1.2 * dr, edge = y0 * (1.0 + 1.0 / 100.0);
+  double stressErr = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const double y = std::abs(ps.z[i] - zc);
+    if (y > H || ps.x[i] < 3 * dr || ps.x[i] > 0.04 - 3 * dr) continue;
+    // The kernel smears the kink of u over its support 2h: the plug edge is resolved to within 2h.
+    if (y < edge - 2 * h) {
+      EXPECT_NE(ps.rigid[i], rigid::kFree) << "y = " << y;
+    }
+    if (y > edge + 2 * h) {
+      EXPECT_EQ(ps.rigid[i], rigid::kFree) << "y = " << y;
+      stressErr = std::max(stressErr, std::abs(ps.mu[i] * 2.0 * field(sim, "sqrt_II_E")[i] - G * y));
+    }
+  }
+  // 2 % of the wall stress G H (measured 0.5 %): the lattice bias of the SPH gradient (0.9 %) on mu0 gdot,
+  // which is at most the wall stress.
+  EXPECT_LT(stressErr, 0.02 * G * H);
+}
+
+TEST(BinghamClosure, EffectiveStressIsTheBuoyantWeightOfTheGrainsAbove) {
+  // Sand under 0.1 m of still water, hydrostatic start: p = rho_w g (eta - z_b) + rho_s g (z_b - z) and
+  // p_w = rho_w g (eta - z), so sigma' = (rho_s - rho_w) g (z_b - z) to round-off (METHOD.md B4).
+  Simulation sim = make(bed("", true));
+  ParticleSet& ps = sim.particles();
+  sim.evaluate(0.0, 0.0);
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (isSand(ps, i)) {
+      EXPECT_NEAR(field(sim, "sigma_eff")[i], (kRhoS - kRhoW) * kG * (0.1 - ps.z[i]), 1e-9);
+    }
+  // A pressure spike (an impact at the numerical sound speed) does not strengthen the bed beyond the
+  // weight above it; nor does water that is not in contact with the bed (a gap of 3 dr).
+  const std::size_t probe = [&] {
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (isSand(ps, i) && std::abs(ps.z[i] - 0.045) < 1e-9 && std::abs(ps.x[i] - 0.105) < 1e-9) return i;
+    return ps.size();
+  }();
+  ASSERT_LT(probe, ps.size());
+  ps.p[probe] *= 100.0;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.isFluid(i) && ps.phase[i] == 0) ps.z[i] += 3 * kDr;
+  sim.evaluate(0.0, 0.0);
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (isSand(ps, i)) {
+      EXPECT_NEAR(field(sim, "sigma_eff")[i], kRhoS * kG * (0.1 - ps.z[i]), 1e-9);
+    }
+  // A clump with nothing under it (lifted 3 dr off the floor) carries no load: it falls as a fluid.
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.isFluid(i)) ps.z[i] += 3 * kDr;
+  sim.evaluate(0.0, 0.0);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!isSand(ps, i)) continue;
+    EXPECT_EQ(field(sim, "sigma_eff")[i], 0.0);
+    EXPECT_EQ(ps.rigid[i], rigid::kFree);
+  }
+}
+
+TEST(BinghamClosure, BadParametersNameFileLineAndKey) {
+  const std::string good = bed("", false);
+  auto error = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    try {
+      make(text);
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  auto expectHas = [](const std::string& message, std::initializer_list<const char*> parts) {
+    EXPECT_EQ(message.rfind("bed.toml:", 0), 0u) << message;  // file:line:column first
+    for (const char* part : parts) EXPECT_NE(message.find(part), std::string::npos) << message << "\n  lacks: " << part;
+  };
+  // Hydrostatic pore pressure (the default) needs a water phase; the message says how to do without.
+  expectHas(error("[phases.water]\nrho0 = 1000.0\nnu = 1e-6\n", ""), {"water_phase", "pore_pressure = \"none\""});
+  expectHas(error("phases = [\"sand\"]", "phases = [\"sandd\"]"), {"phases", "sandd", "water, sand"});
+  expectHas(error("phi_deg = 37.0", "phi_deg = 95.0"), {"phi_deg", "[0, 90)"});
+  expectHas(error("phi_deg = 37.0", "phi = 37.0"), {"phi_deg"});
+  expectHas(error("alpha = 100.0", "alpha = 100.0\nyield = \"coulomb\""), {"yield", "mohr_coulomb", "constant"});
+  expectHas(error("alpha = 100.0", "alpha = -1.0"), {"alpha"});
+}
+
+}  // namespace
+}  // namespace sedsph
