@@ -58,8 +58,26 @@ double referenceHeight(const ReportOptions& o, const std::vector<Measurement>& m
   return *h;
 }
 
+/// The measurements at the times asked for (--times), or all of them.
+std::vector<Measurement> selectTimes(std::vector<Measurement> ms, const std::string& times) {
+  if (times.empty() || times == "all") return ms;
+  /// Two times closer than this are the same time, s (the files carry milliseconds).
+  constexpr double kSameTime = 1e-6;
+  std::vector<Measurement> kept;
+  for (const double t : parseTimes(times)) {
+    auto it = std::find_if(ms.begin(), ms.end(), [&](const Measurement& m) { return std::abs(m.time - t) < kSameTime; });
+    if (it == ms.end()) {
+      std::string have;
+      for (const auto& m : ms) have += (have.empty() ? "" : ", ") + formatFixed(m.time, 3);
+      throw ExtractError("--times " + times + ": no measurement at " + formatFixed(t, 3) + " s; measured times: " + have);
+    }
+    kept.push_back(*it);
+  }
+  return kept;
+}
+
 ErrorTable againstExperiment(ReportOptions o, std::vector<OpenRun>& runs) {
-  const auto ms = loadMeasurements(o.experiment, o.wpd);
+  const auto ms = selectTimes(loadMeasurements(o.experiment, o.wpd), o.times);
   const CurveKind kind = o.curve ? parseCurveKind(*o.curve) : ms.front().curve;
   for (const auto& m : ms)
     if (m.curve != kind)

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("--experiment", experiment, "experiment CSV files, directories of them, or WebPlotDigitizer CSV files");
   auto* hOpt = app.add_option("--reference-height", referenceHeight, "H_ref of the percentage, m")->check(CLI::PositiveNumber);
   auto* oOpt = app.add_option("--time-origin", origin, "seconds or a summary.json event (default: the experiment's)");
-  app.add_option("--times", o.times, "without --experiment: the times of the rows, or all");
+  app.add_option("--times", o.times, "the times of the rows, or all; with --experiment a subset of the measured times");
   app.add_option("--format", formats, "md, csv, tex (default all three)")->delimiter(',');
   app.add_option("--out", out, "output directory")->capture_default_str();
   app.add_flag("--allow-incomplete", o.allowIncomplete, "accept runs whose summary status is not complete");

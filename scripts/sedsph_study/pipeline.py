@@ -52,8 +52,8 @@ def extract(study, run, tool, log=print):
 
 
 def measurements_for_table(study, measurements, summary, out_dir):
-    """A directory of the measurements at the study's times: extract-report compares every file of an
-    --experiment directory (its --times applies only without one), so it gets copies of those it needs."""
+    """A directory of the measurements at the study's times, matched on the study's clock (its time
+    origin, which may differ from the files'): the report keeps copies of exactly what it compared with."""
     chosen = [m for t in study.times for m in runinfo.measurements_at(
         measurements, study.curve, t, study.time_origin, summary, study.file)]
     if not chosen:

@@ -28,7 +28,8 @@ class Builder:
         if s.description:
             self.page.para(s.description)
         reference = ("the measurements in `%s`" % runs.repo_relative(s.experiment) if s.experiment
-                     else "the finest run (no experiment given): a convergence measure, not agreement with data")
+                     else "the finest run (no experiment given): a convergence measure, not agreement with data"
+                     if len(s.convergence) >= 2 else "nothing (one run, no measurement)")
         times = ", ".join("%g" % t for t in s.times)
         self.page.para("Study `%s` (`%s`): the %s curve at t = %s s (time origin %s) against %s; H_ref = %g m. "
                        "Runs in `%s`." % (s.name, runs.repo_relative(s.file), s.curve, times, s.time_origin,
@@ -126,14 +127,22 @@ def build(study, tools, report_dir, log=print):
     os.makedirs(tmp)
     try:
         b = Builder(study, tmp)
-        measured = pipeline.measurements_for_table(study, b.measurements, b.summaries[study.convergence[0].name],
-                                                   b.path("measurements")) if study.experiment else None
-        pipeline.table(study, tools["extract-report"], tmp, measured)
-        norm_rows = results.norms(b.path("norms.csv"))
+        # An error needs a reference: measurements, or a finer run of the same model.
+        comparable = bool(study.experiment) or len(study.convergence) >= 2
+        norm_rows = []
+        if comparable:
+            measured = pipeline.measurements_for_table(study, b.measurements, b.summaries[study.convergence[0].name],
+                                                       b.path("measurements")) if study.experiment else None
+            pipeline.table(study, tools["extract-report"], tmp, measured)
+            norm_rows = results.norms(b.path("norms.csv"))
         b.intro()
         b.runs_table(norm_rows)
-        b.error_table()
-        b.cost(norm_rows)
+        if comparable:
+            b.error_table()
+            b.cost(norm_rows)
+        else:
+            b.page.para("No error table: one run and no measurement to compare it with. Put digitised profiles in "
+                        "the case's experiment/ folder (docs/extract.md) or run the full study of the case.")
         b.profiles()
         b.variants()
         b.write()

@@ -1,11 +1,15 @@
 // sph-bench: particle-steps per second of a scene (default cases/dam_break_dry), after a warm-up,
 // for each thread count asked, with the share of each effect and of the neighbour search.
-//   sph-bench [SCENE...] [--steps N] [--warmup N] [--threads 1,2]
+//   sph-bench [SCENE...] [--steps N] [--warmup N] [--threads 1,2] [--scaling]
+// --scaling also runs each scene at dr/2 and dr/4 (one thread) and prints the cost per particle-step:
+// it should stay flat (cost per step growing as N, not faster).
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include "core/simulation.hpp"
 #include "integrate/predictor_corrector.hpp"
@@ -52,6 +56,39 @@ Figures measure(const std::string& scenePath, int threads, int warmup, int steps
   return f;
 }
 
+/// A variant of `scene` at spacing dr (a scene file with `base` in the system's temporary directory).
+std::string atSpacing(const std::string& scene, double dr, int index) {
+  namespace fs = std::filesystem;
+  const fs::path file = fs::temp_directory_path() / ("sph_bench_scaling_" + std::to_string(index) + ".toml");
+  std::ofstream(file) << "base = \"" << fs::absolute(scene).string() << "\"\n[resolution]\ndr = " << dr << "\n";
+  return file.string();
+}
+
+void scaling(const std::string& scene, int warmup, int steps) {
+  const double dr = sedsph::readScene(scene).dr;
+  std::printf("scaling of %s (1 thread): cost per particle-step should stay flat as dr halves\n", scene.c_str());
+  for (int k = 0; k < 3; ++k) {
+    const double d = dr / static_cast<double>(1 << k);
+    const std::string file = atSpacing(scene, d, k);
+    omp_set_num_threads(1);
+    sedsph::Simulation sim(sedsph::readScene(file));
+    const std::size_t n = sim.particles().size();
+    sedsph::PredictorCorrector pc;
+    double t = 0.0;
+    long step = 0;
+    auto advance = [&](int m) {
+      for (int q = 0; q < m; ++q, ++step) t += pc.step(sim, t, 1e30, step % sim.scene().time.sortInterval == 0, false).dt;
+    };
+    advance(warmup);
+    const auto t0 = std::chrono::steady_clock::now();
+    advance(steps);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("    dr = %-8g %8zu particles  %8.3f ms/step  %6.1f ns per particle-step\n", d, n, 1e3 * s / steps,
+                1e9 * s / (static_cast<double>(n) * steps));
+    std::filesystem::remove(file);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,8 +100,14 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "measured steps (default 200)");
   app.add_option("--warmup", warmup, "steps before measuring (default 20)");
   app.add_option("--threads", threads, "thread counts (default 1,2)")->delimiter(',');
+  bool scale = false;
+  app.add_flag("--scaling", scale, "also run each scene at dr/2 and dr/4: cost per particle-step");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (scale) {
+      for (const auto& s : scenes) scaling(s, warmup, steps);
+      return 0;
+    }
     for (const auto& s : scenes) {
       double one = 0.0;
       for (int t : threads) {

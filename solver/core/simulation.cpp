@@ -94,7 +94,6 @@ void Simulation::postStep(double t, double dt) {
 }
 
 TimeStepLimit Simulation::chooseDt(double t) const {
-  if (scene_.time.fixedDt) return {*scene_.time.fixedDt, "fixed"};
   double v2max = 0.0, a2max = 0.0;
   const auto n = static_cast<std::ptrdiff_t>(ps_.size());
 #pragma omp parallel for schedule(static) reduction(max : v2max, a2max)
@@ -112,6 +111,9 @@ TimeStepLimit Simulation::chooseDt(double t) const {
   StepContext ctx{const_cast<ParticleSet&>(ps_), nb_, kernel_, phases_, k_, t, 0.0, nullptr};
   for (const auto& e : effects_)
     if (auto lim = e->maxDt(ctx); lim && lim->dt < best.dt) best = *lim;
+  // A fixed step (the paper's 2e-4 s for the dam break) is taken as given; the summary counts the steps
+  // where it exceeded the stable limit ("fixed_above_stable") so an unstable choice is visible.
+  if (scene_.time.fixedDt) return {*scene_.time.fixedDt, *scene_.time.fixedDt > best.dt ? "fixed_above_stable" : "fixed"};
   return best;
 }
 

@@ -29,6 +29,15 @@ Watchdog::Watchdog(const Simulation& sim) {
   }
   for (std::size_t i = 0; i < ps.size(); ++i) zmax_ = std::max(zmax_, ps.z[i]);
   const double margin = sim.kernel().support();
+  for (const auto& w : sim.scene().walls) {  // each polyline's band: its points' box grown by its reach
+    Region line;
+    line.polygon = w.polyline;
+    Box b = w.box ? *w.box : line.bounds();
+    const double reach = w.layers * sim.scene().dr + margin;
+    b.min = {b.min[0] - reach, b.min[1] - reach};
+    b.max = {b.max[0] + reach, b.max[1] + reach};
+    wallBounds_.push_back(b);
+  }
   xmin_ -= margin;
   xmax_ += margin;
   zmin_ -= margin;
@@ -62,12 +71,16 @@ std::optional<WatchdogFailure> Watchdog::check(const Simulation& sim) const {
       if (ps.x[i] < xmin_ || ps.x[i] > xmax_ || ps.z[i] < zmin_ || ps.z[i] > zmax_) flag("domain", i);
     }
   if (f.check.empty())
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (ps.isBoundary(i)) continue;
-      for (const auto& w : scene.walls) {
-        if (w.box) continue;  // a moving block: its particles repel, there is no "behind"
-        const double depth = depthBehindWall(w, ps.x[i], ps.z[i]);
-        if (depth > (w.layers - 0.5) * dr && depth < w.layers * dr + sim.kernel().support()) flag("wall", i);
+    for (std::size_t w = 0; w < scene.walls.size(); ++w) {
+      const WallSpec& wall = scene.walls[w];
+      if (wall.box) continue;  // a moving block: its particles repel, there is no "behind"
+      const double reach = wall.layers * dr + sim.kernel().support();
+      const Box& b = wallBounds_[w];
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        if (ps.isBoundary(i) || ps.x[i] < b.min[0] || ps.x[i] > b.max[0] || ps.z[i] < b.min[1] || ps.z[i] > b.max[1])
+          continue;  // outside the wall's band: cannot be behind it
+        const double depth = depthBehindWall(wall, ps.x[i], ps.z[i]);
+        if (depth > (wall.layers - 0.5) * dr && depth < reach) flag("wall", i);
       }
     }
   if (f.check.empty()) return std::nullopt;

@@ -27,6 +27,7 @@ class Watchdog {
 
  private:
   double xmin_, xmax_, zmin_, zmax_;  // the domain: walls' bounding box, open above
+  std::vector<Box> wallBounds_;       // per wall: where a particle can be behind it
 };
 
 }  // namespace sedsph

@@ -95,7 +95,10 @@ class Runner {
       evaluated_ = false;
       st_.time = lim.criterion == std::string_view("output") ? target : tStart + lim.dt;
       ++st_.step;
-      ++st_.limiterCounts[std::string(lim.criterion)];
+      if (++st_.limiterCounts[std::string(lim.criterion)] == 1 && lim.criterion == std::string_view("fixed_above_stable"))
+        log_.line("warning: the fixed [time] dt = " + std::to_string(lim.dt) +
+                  " s exceeds the stable limit (CFL, force or viscous) at t = " + std::to_string(tStart) +
+                  " s; summary.json counts such steps under dt_limiter_counts.fixed_above_stable");
       sampleStats(sim_, st_);
       if (watchdog_.check(sim_)) return fail(tStart, lim.dt, "");
       if (auto line = progress.update(st_.time, st_.step, lim.dt, lim.criterion); !line.empty()) log_.line(line);
