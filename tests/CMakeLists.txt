@@ -77,4 +77,5 @@ sedsph_test(rheology_case_tests cases
   cases/rheology_restart_test.cpp)
 sedsph_test(rheology_stability_tests stability
   stability/sediment_bed_test.cpp
-  stability/jet_on_sediment_test.cpp)
+  stability/jet_on_sediment_test.cpp
+  stability/reservoir_filling_test.cpp)

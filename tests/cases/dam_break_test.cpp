@@ -51,3 +51,29 @@ TEST(DamBreak, FrontLiesBetweenExperimentAndRitter) {
 
 }  // namespace
 }  // namespace sedsph
+
+namespace sedsph {
+namespace {
+
+// The wet-bed dam break's channel (cases/dam_break_wet, 2.0 m long) is long enough: at t = 0.6 s, the end
+// of the run, the front is still clear of the end wall. Coarse dr = 0.008 m: the front moves within a
+// spacing of the fine runs' (about 1.25 m at 0.6 s, tests/extract d38 comparison).
+TEST(DamBreakWet, FrontStaysClearOfTheChannelEnd) {
+  const std::string dir = test::scratchDir("dam_break_wet_front");
+  const std::string scene = test::variant(dir, "coarse.toml", test::source("cases/dam_break_wet/scene.toml"),
+                                          "[resolution]\ndr = 0.008\n[time]\noutput_interval = 0.1\n");
+  const auto r = test::solve({scene, "--out", dir + "/run", "--threads", "1", "--quiet"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const test::Frame last = test::readFrame(test::framesOf(dir + "/run").back());
+  EXPECT_NEAR(last.time, 0.6, 1e-9);
+  std::vector<double> x;
+  for (std::size_t i = 0; i < last.size(); ++i)
+    if (last.kind[i] == 0 && last.z[i] > 0.02) x.push_back(last.x[i]);  // above the 15 mm layer: the surge
+  ASSERT_FALSE(x.empty());
+  const double front = *std::max_element(x.begin(), x.end());
+  EXPECT_LT(front, 2.0 - 0.3);  // 0.3 m of still layer left ahead of the surge
+  EXPECT_GT(front, 0.39 + 0.5);  // and it did travel (Stoker's bore moves ~1.5 m/s)
+}
+
+}  // namespace
+}  // namespace sedsph
