@@ -10,15 +10,18 @@ namespace sedsph {
 void CellList::rebuild(std::span<const double> x, std::span<const double> z, double support) {
   const std::size_t n = x.size();
   double xmin = std::numeric_limits<double>::max(), xmax = -xmin, zmin = xmin, zmax = -xmin;
-  for (std::size_t i = 0; i < n; ++i) {
+  bool finite = true;  // min/max skip a NaN, so it is tested apart: a NaN cell index would write anywhere
+  const auto sn = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) reduction(min : xmin, zmin) reduction(max : xmax, zmax) reduction(&& : finite)
+  for (std::ptrdiff_t i = 0; i < sn; ++i) {
+    finite = finite && std::isfinite(x[i] + z[i]);
     xmin = std::min(xmin, x[i]);
     xmax = std::max(xmax, x[i]);
     zmin = std::min(zmin, z[i]);
     zmax = std::max(zmax, z[i]);
   }
   if (n == 0) xmin = xmax = zmin = zmax = 0.0;
-  if (!std::isfinite(xmin + xmax + zmin + zmax))
-    throw std::runtime_error("cell list: non-finite particle position");
+  if (!finite) throw std::runtime_error("cell list: non-finite particle position");
   x0_ = xmin;
   z0_ = zmin;
   inv_ = 1.0 / support;
@@ -29,12 +32,13 @@ void CellList::rebuild(std::span<const double> x, std::span<const double> z, dou
 
   cell_.resize(n);
   start_.assign(ncells + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < sn; ++i) {
     const int cx = std::min(static_cast<int>((x[i] - x0_) * inv_), nx_ - 1);
     const int cz = std::min(static_cast<int>((z[i] - z0_) * inv_), nz_ - 1);
     cell_[i] = cx + nx_ * cz;
-    ++start_[static_cast<std::size_t>(cell_[i]) + 1];
   }
+  for (std::size_t i = 0; i < n; ++i) ++start_[static_cast<std::size_t>(cell_[i]) + 1];
   for (std::size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
   sorted_.resize(n);
   std::vector<std::uint32_t>& fill = fillScratch_;

@@ -118,10 +118,13 @@ ParticleSet buildParticles(const Scene& scene) {
   ParticleSet ps;
   for (const auto& [ki, phase] : lattice) {
     const Vec2 p{(ki.second + 0.5) * dr, (ki.first + 0.5) * dr};
+    // Inside a wall: closer than dr/2 to a wall particle, or behind a wall surface within its band
+    // (a box wall has no band: all of its inside).
     bool blocked = hash.near(p, 0.5 * dr);
-    for (const auto& w : scene.walls)
-      blocked = blocked || (depthBehindWall(w, p[0], p[1]) > 0.0 &&
-                            depthBehindWall(w, p[0], p[1]) <= (w.box ? 1e300 : w.layers * dr));
+    for (const auto& w : scene.walls) {
+      const double depth = depthBehindWall(w, p[0], p[1]);
+      blocked = blocked || (depth > 0.0 && (w.box || depth <= w.layers * dr));
+    }
     if (blocked) continue;
     const PhaseSpec& ph = scene.phases[phase];
     const std::size_t i = ps.add(p[0], p[1], Kind::Fluid, phase, ph.rho0 * dr * dr, ph.rho0);

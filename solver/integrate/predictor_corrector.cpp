@@ -3,11 +3,17 @@
 namespace sedsph {
 
 void PredictorCorrector::saveStart(const ParticleSet& ps) {
-  x0_ = ps.x;
-  z0_ = ps.z;
-  vx0_ = ps.vx;
-  vz0_ = ps.vz;
-  rho0_ = ps.rho;
+  const std::size_t n = ps.size();
+  for (auto* v : {&x0_, &z0_, &vx0_, &vz0_, &rho0_}) v->resize(n);
+  const auto sn = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < sn; ++i) {
+    x0_[i] = ps.x[i];
+    z0_[i] = ps.z[i];
+    vx0_[i] = ps.vx[i];
+    vz0_[i] = ps.vz[i];
+    rho0_[i] = ps.rho[i];
+  }
 }
 
 void PredictorCorrector::restoreStart(ParticleSet& ps) const {
