@@ -93,8 +93,9 @@ class Builder:
                 render.render("profiles", finest.path, self.path(shot), [
                     "--time", "%g" % time, "--time-origin", s.time_origin, "--curves", s.curve,
                     "--experiment", s.experiment or "none"])
-                self.page.image(shot, "Particles of %s by phase, its extracted %s curve (black) and the measurements "
-                                "(orange) at t = %g s (pvstate/profiles.py)." % (finest.label, s.curve, time))
+                self.page.image(shot, "Particles of %s by phase and its extracted %s curve (black)%s at t = %g s "
+                                "(pvstate/profiles.py)." % (finest.label, s.curve,
+                                                            " with the measurements (orange)" if found else "", time))
         if s.render and not can_render:
             self.page.para("No particle renders: xvfb-run or pvbatch is not installed.")
 

@@ -7,7 +7,7 @@
 
 namespace sedsph {
 
-void CellList::rebuild(std::span<const double> x, std::span<const double> z, double support) {
+void CellList::rebuild(std::span<const double> x, std::span<const double> z, double edge) {
   const std::size_t n = x.size();
   double xmin = std::numeric_limits<double>::max(), xmax = -xmin, zmin = xmin, zmax = -xmin;
   bool finite = true;  // min/max skip a NaN, so it is tested apart: a NaN cell index would write anywhere
@@ -24,7 +24,7 @@ void CellList::rebuild(std::span<const double> x, std::span<const double> z, dou
   if (!finite) throw std::runtime_error("cell list: non-finite particle position");
   x0_ = xmin;
   z0_ = zmin;
-  inv_ = 1.0 / support;
+  inv_ = 1.0 / edge;
   nx_ = static_cast<int>((xmax - xmin) * inv_) + 1;
   nz_ = static_cast<int>((zmax - zmin) * inv_) + 1;
   const std::size_t ncells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(nz_);

@@ -1,6 +1,6 @@
 #pragma once
-// Cell-linked list on a uniform grid of square cells no smaller than the kernel support: every
-// neighbour of a particle lies in its own cell or one of the eight around it.
+// Cell-linked list on a uniform grid of square cells: with cells of edge >= r / R, every point within
+// r of a particle lies in its own cell or within R cells of it along each axis.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -9,9 +9,9 @@ namespace sedsph {
 
 class CellList {
  public:
-  /// Bins the points (x[i], z[i]) into cells of edge >= support over their bounding box.
+  /// Bins the points (x[i], z[i]) into cells of the given edge (m) over their bounding box.
   /// Stable: within a cell, particles keep their index order.
-  void rebuild(std::span<const double> x, std::span<const double> z, double support);
+  void rebuild(std::span<const double> x, std::span<const double> z, double edge);
 
   int nx() const { return nx_; }
   int nz() const { return nz_; }

@@ -13,6 +13,9 @@ constexpr double kCapacityHeadroom = 1.25;
 /// Capacity guess per particle for the first build: the kernel support holds pi (2.4)^2 ~ 18 lattice
 /// neighbours at h = 1.2 dr and 25 at h = 1.41 dr; 32 covers both with room for compression.
 constexpr std::size_t kFirstGuessPerParticle = 32;
+/// Cells per search radius: cells of half the radius, searched two cells out, test (5/2)^2 = 6.25 r^2
+/// of area per particle instead of 9 r^2 for cells of the radius (the circle is pi r^2). Dimensionless.
+constexpr int kCellsPerRadius = 2;
 }  // namespace
 
 std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, Neighbours& out,
@@ -29,9 +32,10 @@ std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, Neighbours& out,
     const int cx = cells_.cellX(i), cz = cells_.cellZ(i);
     const double xi = ps.x[i], zi = ps.z[i];
     out.begin[i] = static_cast<std::uint32_t>(std::min(at, limit));
-    // Row-major cells: the three cells cx-1..cx+1 of a row are contiguous in sorted order.
-    const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, nx - 1);
-    for (int zc = std::max(cz - 1, 0); zc <= std::min(cz + 1, nz - 1); ++zc) {
+    // Row-major cells: the cells cx-R..cx+R of a row are contiguous in sorted order.
+    constexpr int R = kCellsPerRadius;
+    const int x0 = std::max(cx - R, 0), x1 = std::min(cx + R, nx - 1);
+    for (int zc = std::max(cz - R, 0); zc <= std::min(cz + R, nz - 1); ++zc) {
       const int row = nx * zc;
       const std::uint32_t kEnd = cells_.start(row + x1 + 1);
       for (std::uint32_t k = cells_.start(row + x0); k < kEnd; ++k) {
@@ -94,7 +98,7 @@ void NeighbourSearch::refresh(const ParticleSet& ps, const Kernel& kernel, Neigh
 void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, double skin) {
   const std::size_t n = ps.size();
   out.radius = kernel.support() + skin;
-  cells_.rebuild(ps.x, ps.z, out.radius);
+  cells_.rebuild(ps.x, ps.z, out.radius / kCellsPerRadius);
   out.begin.resize(n);
   out.end.resize(n);
   const auto nt = static_cast<std::size_t>(omp_get_max_threads());

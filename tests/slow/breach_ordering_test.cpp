@@ -1,7 +1,7 @@
 // The paper's ordering claims (sec 7.2.1, 7.2.2, Figs 8 and 9) at dr = 0.01 m: the embankment area eroded
 // 5.7 s after overtopping began grows with the discharge (11.31 < 15 < 20 L/s), is larger without yield
 // stress (phi = 0, case 2) than with phi = 37 deg (case 1), and smaller with mu0 = 0.06 Pa s (case 3) than
-// with 0.6 Pa s. Label "slow": six runs of 11 s simulated (about an hour on two cores). Set
+// with 0.6 Pa s. Label "slow": five runs of 11 s simulated (about 40 minutes on two cores). Set
 // SEDSPH_BREACH_RUNS=DIR to reuse runs made before (subdirectories named as the scenes below).
 #include <gtest/gtest.h>
 
