@@ -97,6 +97,10 @@ double measure(const std::string& run, const std::string& scene, const std::stri
 }
 
 TEST(BreachOrdering, DischargeAndRheologyOrderTheErosionAsThePaperSays) {
+  // ctest sets passive OpenMP waiting for every test (tests/CMakeLists.txt); for these small runs of many
+  // steps that costs 2.5 times the wall time (the dr = 0.01 m breach to 20 s: 1,288 s against 518 s), and this
+  // test outlives the others, so its solver runs spin.
+  setenv("OMP_WAIT_POLICY", "ACTIVE", 1);
   const std::string caseOneRun = runScene("scene");
   const double base = measure(caseOneRun, "scene", "overtopping_start");
   const double q15 = measure(runScene("q15"), "q15", "overtopping_start");
