@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "run_case.hpp"
+#include "summary.hpp"
 
 namespace sedsph {
 namespace {
@@ -81,13 +82,11 @@ std::string runScene(const std::string& scene) {
   return run;
 }
 
-/// The overtopping time of a run, s, from its summary.json ("overtopping_start": value).
+/// The overtopping time of a run, s, from its summary.json.
 double overtoppingTime(const std::string& run) {
-  const std::string text = test::readText(run + "/summary.json");
-  const std::string key = "\"overtopping_start\":";
-  const auto at = text.find(key);
-  if (at == std::string::npos) throw std::runtime_error(run + ": no overtopping_start event in summary.json");
-  return std::stod(text.substr(at + key.size()));
+  const auto v = test::summaryValue(test::readText(run + "/summary.json"), "events", "overtopping_start");
+  if (!v) throw std::runtime_error(run + ": no overtopping_start event in summary.json");
+  return std::stod(*v);
 }
 
 double measure(const std::string& run, const std::string& scene, const std::string& timeOrigin) {
