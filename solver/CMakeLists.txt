@@ -21,6 +21,7 @@ add_library(sedsph STATIC
   effects/inflow.cpp
   effects/laminar_viscosity.cpp
   effects/outflow.cpp
+  effects/pair_pass.cpp
   effects/pressure_gradient.cpp
   effects/registry.cpp
   effects/sps_turbulence.cpp

@@ -1,14 +1,12 @@
 #include "core/neighbours.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 
 namespace sedsph {
 
 namespace {
-/// Headroom of each thread block's pair capacity over its last count. Dimensionless.
+/// Headroom of each block's pair capacity over its last count. Dimensionless.
 constexpr double kCapacityHeadroom = 1.25;
 /// Capacity guess per particle for the first build: the kernel support holds pi (2.4)^2 ~ 18 lattice
 /// neighbours at h = 1.2 dr and 25 at h = 1.41 dr; 32 covers both with room for compression.
@@ -16,6 +14,11 @@ constexpr std::size_t kFirstGuessPerParticle = 32;
 /// Cells per search radius: cells of half the radius, searched two cells out, test (5/2)^2 = 6.25 r^2
 /// of area per particle instead of 9 r^2 for cells of the radius (the circle is pi r^2). Dimensionless.
 constexpr int kCellsPerRadius = 2;
+/// Rows per chunk of the refresh, handed out dynamically (rows are independent, results unchanged).
+constexpr int kRowsPerChunk = 256;
+/// Rows per block of the build: each block fills its own region of the list, blocks are handed to the
+/// threads dynamically, so the layout of the list does not depend on the thread count.
+constexpr std::size_t kRowsPerBlock = 512;
 }  // namespace
 
 std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, Neighbours& out,
@@ -50,6 +53,17 @@ std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, Neighbours& out,
       }
     }
     out.end[i] = static_cast<std::uint32_t>(std::min(at, limit));
+    // Rows ascending in j: the order of a row then depends only on which pairs it holds, not on the
+    // cells at the time of the build. Right after the particles are sorted by these cells the row is
+    // already ascending (cells row-major, stable within a cell) and this costs one comparison a pair.
+    std::uint32_t* row = out.j.data() + out.begin[i];
+    const std::uint32_t length = out.end[i] - out.begin[i];
+    for (std::uint32_t a = 1; a < length; ++a) {
+      const std::uint32_t v = row[a];
+      std::uint32_t b = a;
+      for (; b > 0 && row[b - 1] > v; --b) row[b] = row[b - 1];
+      row[b] = v;
+    }
   }
   return found;
 }
@@ -68,7 +82,7 @@ void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out) {
   double* __restrict fvs = out.fv.data();
   const double eta2 = constants::kViscousEta2OverH2 * kernel.h() * kernel.h();
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kRowsPerChunk)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const double xi = x[i], zi = z[i];
     const std::uint32_t kBegin = out.begin[i], kEnd = out.end[i];
@@ -95,34 +109,37 @@ void NeighbourSearch::refresh(const ParticleSet& ps, const Kernel& kernel, Neigh
     refreshRows<KernelType::WendlandC2>(ps, kernel, out);
 }
 
-void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, double skin) {
+double NeighbourSearch::cellEdge(double maxRadius) { return maxRadius / kCellsPerRadius; }
+
+void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, double skin,
+                            double maxRadius) {
   const std::size_t n = ps.size();
   out.radius = kernel.support() + skin;
-  cells_.rebuild(ps.x, ps.z, out.radius / kCellsPerRadius);
+  cells_.rebuild(ps.x, ps.z, cellEdge(std::max(out.radius, maxRadius)));
   out.begin.resize(n);
   out.end.resize(n);
-  const auto nt = static_cast<std::size_t>(omp_get_max_threads());
-  if (capacity_.size() != nt) capacity_.assign(nt, (n / nt + 1) * kFirstGuessPerParticle);
-  std::vector<std::size_t> found(nt, 0);
+  const std::size_t blocks = (n + kRowsPerBlock - 1) / kRowsPerBlock;
+  if (capacity_.size() != blocks) capacity_.assign(blocks, kRowsPerBlock * kFirstGuessPerParticle);
+  std::vector<std::size_t> found(blocks, 0);
 
-  // Each thread fills the rows of a contiguous block of particles straight into its own region of
-  // the output; a block that outgrows its region is rebuilt once with the capacity it needed.
+  // Each block of rows is filled straight into its own region of the output; a block that outgrows
+  // its region is rebuilt once with the capacity it needed.
   for (int attempt = 0; attempt < 2; ++attempt) {
-    std::vector<std::size_t> base(nt + 1, 0);
-    for (std::size_t t = 0; t < nt; ++t) base[t + 1] = base[t] + capacity_[t];
-    if (out.j.size() < base[nt]) {
-      for (auto* v : {&out.rx, &out.rz, &out.w, &out.f, &out.fv}) v->resize(base[nt]);
-      out.j.resize(base[nt]);
+    std::vector<std::size_t> base(blocks + 1, 0);
+    for (std::size_t b = 0; b < blocks; ++b) base[b + 1] = base[b] + capacity_[b];
+    if (out.j.size() < base[blocks]) {
+      for (auto* v : {&out.rx, &out.rz, &out.w, &out.f, &out.fv}) v->resize(base[blocks]);
+      out.j.resize(base[blocks]);
     }
     bool overflow = false;
-#pragma omp parallel for schedule(static, 1) reduction(|| : overflow)
-    for (std::size_t t = 0; t < nt; ++t) {
-      const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
-      found[t] = fillBlock(ps, out, lo, hi, base[t], capacity_[t], out.radius);
-      overflow = overflow || found[t] > capacity_[t];
+#pragma omp parallel for schedule(dynamic, 1) reduction(|| : overflow)
+    for (std::size_t b = 0; b < blocks; ++b) {
+      const std::size_t lo = b * kRowsPerBlock, hi = std::min(n, lo + kRowsPerBlock);
+      found[b] = fillBlock(ps, out, lo, hi, base[b], capacity_[b], out.radius);
+      overflow = overflow || found[b] > capacity_[b];
     }
-    for (std::size_t t = 0; t < nt; ++t)
-      capacity_[t] = std::max(capacity_[t], static_cast<std::size_t>(kCapacityHeadroom * static_cast<double>(found[t])) + 64);
+    for (std::size_t b = 0; b < blocks; ++b)
+      capacity_[b] = std::max(capacity_[b], static_cast<std::size_t>(kCapacityHeadroom * static_cast<double>(found[b])) + 64);
     if (!overflow) break;
   }
   out.pairs = 0;

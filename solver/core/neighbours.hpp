@@ -1,6 +1,7 @@
 #pragma once
-// Neighbour pairs with their geometry and kernel values, built once per force evaluation and read by
-// every effect. Effects never evaluate the kernel themselves.
+// Neighbour pairs with their geometry and kernel values, built when the particles have moved too far
+// for the last list (Simulation decides), refreshed for every force evaluation and read by every effect.
+// Effects never evaluate the kernel themselves.
 #include <cstdint>
 #include <vector>
 
@@ -10,11 +11,13 @@
 
 namespace sedsph {
 
-/// Rows of pairs: the neighbours of particle i are k in [begin[i], end[i]), j[k] their indices, in a
-/// fixed order (cells row by row, then particle index), whatever the thread count. Rows of different
-/// threads' blocks may be separated by unused slots. Self pairs and boundary-boundary pairs (which no
-/// effect uses) are left out. The list holds every pair closer than `radius` = support + skin when it
-/// was built; a pair beyond the support has w = f = 0, so it adds exactly nothing to any sum.
+/// Rows of pairs: the neighbours of particle i are k in [begin[i], end[i]), j[k] their indices in
+/// ascending order. Rows of different blocks of rows may be separated by unused slots; the layout does
+/// not depend on the thread count. Self pairs and boundary-boundary pairs (which no effect uses) are
+/// left out. The list holds every pair closer than `radius` = support + skin when it was built; a pair
+/// beyond the support has w = f = 0, so it adds exactly nothing to any sum. Every sum over a row
+/// therefore adds the same numbers in the same order whatever the skin, the thread count and the step
+/// at which the list was built: reusing a list over steps changes no result.
 struct Neighbours {
   std::vector<std::uint32_t> begin, end;  // size n
   std::vector<std::uint32_t> j;
@@ -28,8 +31,13 @@ struct Neighbours {
 
 class NeighbourSearch {
  public:
-  /// Rebuilds the cell list and the pairs closer than support + skin for the current positions.
-  void build(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, double skin = 0.0);
+  /// Rebuilds the cell list and the pairs closer than support + skin for the current positions, on
+  /// cells sized for a radius of at least `maxRadius` (so that the grid is the same for every skin up
+  /// to maxRadius - support: the grid Simulation sorts the particles by).
+  void build(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, double skin = 0.0,
+             double maxRadius = 0.0);
+  /// Edge of the search cells for a list radius up to maxRadius, m.
+  static double cellEdge(double maxRadius);
   /// Recomputes r_ij, W and F of the listed pairs for the current positions (same particles, same
   /// order as the last build). Exact as long as no pair has closed in by more than the skin.
   static void refresh(const ParticleSet& ps, const Kernel& kernel, Neighbours& out);
@@ -41,7 +49,7 @@ class NeighbourSearch {
                         std::size_t base, std::size_t capacity, double radius) const;
 
   CellList cells_;
-  std::vector<std::size_t> capacity_;  // per thread block, from the previous build
+  std::vector<std::size_t> capacity_;  // per block of rows, from the previous build
 };
 
 }  // namespace sedsph

@@ -5,6 +5,7 @@
 namespace sedsph {
 
 void ParticleSet::resize(std::size_t n) {
+  ++layout;
   for (auto* v : {&x, &z, &vx, &vz, &rho, &m, &p, &mu, &ax, &az, &drho, &vol}) v->resize(n, 0.0);
   for (auto* v : {&phase, &body, &rigid, &surface}) v->resize(n, 0);
   kind.resize(n, Kind::Fluid);
@@ -42,6 +43,7 @@ void ParticleSet::removeIf(const std::vector<std::uint8_t>& remove) {
 }
 
 void ParticleSet::permute(std::span<const std::uint32_t> order) {
+  ++layout;
   for (auto* v : {&x, &z, &vx, &vz, &rho, &m, &p, &mu, &ax, &az, &drho, &vol})
     applyPermutation(*v, order, scratchReal_);
   for (auto* v : {&phase, &body, &rigid, &surface}) applyPermutation(*v, order, scratchByte_);

@@ -42,6 +42,9 @@ struct ParticleSet {
   std::vector<std::uint8_t> surface;  // 1 = free-surface particle (paper eq 21)
   std::vector<std::uint32_t> id;      // stable id, survives sorting and recycling
   FieldRegistry extra;
+  /// Changes whenever particles are added, removed or reordered (resize, add, removeIf, permute): data
+  /// indexed by particle (the neighbour list) that was made for another layout is stale.
+  std::uint64_t layout = 0;
 
   std::size_t size() const { return x.size(); }
   bool isFluid(std::size_t i) const { return kind[i] == Kind::Fluid; }

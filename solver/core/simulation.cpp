@@ -34,6 +34,7 @@ Simulation::Simulation(Scene scene)
                                       "pressure and the fluid would pass through them");
   for (auto& e : effects_) e->declareFields(ps_.extra);
   effectSeconds_.assign(effects_.size(), 0.0);
+  fused_.assign(effects_.size(), false);
   if (scene_.initialPressure == InitialPressure::Hydrostatic) initialiseHydrostatic(scene_, phases_, ps_);
   StepContext ctx{ps_, nb_, kernel_, phases_, k_, 0.0, 0.0, &gradient_};
   for (auto& e : effects_) e->start(ctx);
@@ -53,7 +54,30 @@ std::vector<std::string> Simulation::outputFieldNames() const {
   return names;
 }
 
+void Simulation::runFusedForces(StepContext& ctx) {
+  PairTerms terms;
+  std::vector<bool> offered(effects_.size(), false);
+  for (std::size_t e = 0; e < effects_.size(); ++e)
+    if (effects_[e]->stage() == Stage::Force) offered[e] = effects_[e]->offerPairTerm(ctx, terms);
+  bool summed = false;
+  for (std::size_t e = 0; e < effects_.size(); ++e) {
+    if (effects_[e]->stage() != Stage::Force) continue;
+    const auto t0 = Clock::now();
+    if (!offered[e]) {
+      effects_[e]->apply(ctx);
+      effectSeconds_[e] += since(t0);
+    } else if (!summed) {
+      sumPairTerms(ps_, nb_, terms);
+      pairPassSeconds_ += since(t0);
+      summed = true;
+    }
+    fused_[e] = fused_[e] || offered[e];
+  }
+}
+
 void Simulation::runStage(Stage stage, StepContext& ctx, bool checkEach, std::string& culprit) {
+  // The watchdog's diagnosis (checkEach) runs every effect on its own, so that it can name one.
+  if (stage == Stage::Force && scene_.fusedPairLoops && !checkEach) return runFusedForces(ctx);
   for (std::size_t e = 0; e < effects_.size(); ++e) {
     if (effects_[e]->stage() != stage) continue;
     const auto t0 = Clock::now();
@@ -69,10 +93,14 @@ std::string Simulation::evaluate(double t, double dt, bool checkEach, Neighbourh
   StepContext ctx{ps_, nb_, kernel_, phases_, k_, t, dt, &gradient_};
   runStage(Stage::Kinematics, ctx, checkEach, culprit);
   const auto t0 = Clock::now();
-  if (neighbourhood == Neighbourhood::kMidStep && scene_.neighboursPerStep && nb_.begin.size() == ps_.size())
+  if (!scene_.neighboursPerStep) {
+    search_.build(ps_, kernel_, nb_);  // the straightforward search, for every evaluation
+    ++neighbourBuilds_;
+  }
+  else if (neighbourhood == Neighbourhood::kMidStep && builtSkin_ >= 0.0 && builtLayout_ == ps_.layout)
     NeighbourSearch::refresh(ps_, kernel_, nb_);
   else
-    search_.build(ps_, kernel_, nb_, scene_.neighboursPerStep ? neighbourSkin() : 0.0);
+    updateNeighbours();
   neighbourSeconds_ += since(t0);
   const auto n = static_cast<std::ptrdiff_t>(ps_.size());
 #pragma omp parallel for schedule(static)
@@ -117,20 +145,61 @@ TimeStepLimit Simulation::chooseDt(double t) const {
   return best;
 }
 
-double Simulation::neighbourSkin() const {
-  /// Slack on the bound, relative, so that round-off in the step cannot lose a pair. Dimensionless.
-  constexpr double kSkinMargin = 0.05;
-  double v2max = 0.0;
-  const auto n = static_cast<std::ptrdiff_t>(ps_.size());
-#pragma omp parallel for schedule(static) reduction(max : v2max)
-  for (std::ptrdiff_t i = 0; i < n; ++i) v2max = std::max(v2max, ps_.vx[i] * ps_.vx[i] + ps_.vz[i] * ps_.vz[i]);
-  const double vmax = std::sqrt(v2max);
+namespace {
+/// Slack on the bounds, relative, so that round-off in the step cannot lose a pair. Dimensionless.
+constexpr double kSkinMargin = 0.05;
+/// Largest skin chosen to make a list outlive its step, as a fraction of h. Every listed pair costs
+/// the same in every pass, inside the support or not: a skin s lists (1 + s / 2h)^2 times the pairs of
+/// the support, 1.05 for s = 0.1 h. The list lives until particles may have closed in by s, at most
+/// until the next sort. Dimensionless.
+constexpr double kMaxSkinOverH = 0.1;
+}  // namespace
+
+double Simulation::stepReach(double vmax) const {
   const double dtMax = scene_.time.fixedDt ? *scene_.time.fixedDt : scene_.time.cfl * k_.h / (k_.c0 + vmax);
-  return (1.0 + kSkinMargin) * dtMax * vmax + 1e-9 * k_.h;
+  return dtMax * vmax;
+}
+
+double Simulation::neighbourSkin(double vmax) const {
+  // Each particle moves by at most stepReach a step and by half of it to the corrector's positions, so
+  // a pair closes in by at most stepReach within the step, and by (2 k + 1) stepReach by the corrector
+  // of the k-th step after; the list is rebuilt after the sort, sortInterval - 1 steps later at most.
+  const double step = (1.0 + kSkinMargin) * stepReach(vmax);
+  const double untilSort = step * (2.0 * scene_.time.sortInterval - 1.0);
+  return std::max(step, std::min(untilSort, kMaxSkinOverH * k_.h)) + 1e-9 * k_.h;
+}
+
+void Simulation::updateNeighbours() {
+  const std::size_t n = ps_.size();
+  const bool same = builtSkin_ >= 0.0 && builtLayout_ == ps_.layout && xBuilt_.size() == n;
+  double v2max = 0.0, d2max = 0.0;
+  const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) reduction(max : v2max, d2max)
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
+    v2max = std::max(v2max, ps_.vx[i] * ps_.vx[i] + ps_.vz[i] * ps_.vz[i]);
+    if (same) {
+      const double dx = ps_.x[i] - xBuilt_[i], dz = ps_.z[i] - zBuilt_[i];
+      d2max = std::max(d2max, dx * dx + dz * dz);
+    }
+  }
+  const double vmax = std::sqrt(v2max);
+  // Kept while two particles, each displaced by at most d since the build and by stepReach / 2 more
+  // at the corrector's positions, cannot have closed in by more than the skin.
+  if (same && 2.0 * (1.0 + kSkinMargin) * (std::sqrt(d2max) + 0.5 * stepReach(vmax)) <= builtSkin_) {
+    NeighbourSearch::refresh(ps_, kernel_, nb_);
+    return;
+  }
+  builtSkin_ = neighbourSkin(vmax);
+  search_.build(ps_, kernel_, nb_, builtSkin_, kernel_.support() + kMaxSkinOverH * k_.h);
+  ++neighbourBuilds_;
+  builtLayout_ = ps_.layout;
+  xBuilt_ = ps_.x;
+  zBuilt_ = ps_.z;
 }
 
 void Simulation::sortByCell() {
-  sortCells_.rebuild(ps_.x, ps_.z, kernel_.support());
+  // The search's grid, so that a list built right after the sort has its rows ascending already.
+  sortCells_.rebuild(ps_.x, ps_.z, NeighbourSearch::cellEdge(kernel_.support() + kMaxSkinOverH * k_.h));
   const auto sorted = sortCells_.sorted();
   order_.assign(sorted.begin(), sorted.end());
   ps_.permute(order_);
@@ -138,7 +207,12 @@ void Simulation::sortByCell() {
 
 std::vector<EffectTiming> Simulation::timings() const {
   std::vector<EffectTiming> out;
-  for (std::size_t e = 0; e < effects_.size(); ++e) out.push_back({std::string(effects_[e]->name()), effectSeconds_[e]});
+  std::string pass;
+  for (std::size_t e = 0; e < effects_.size(); ++e) {
+    if (fused_[e]) pass += (pass.empty() ? "" : ", ") + std::string(effects_[e]->name());
+    if (!fused_[e] || effectSeconds_[e] > 0.0) out.push_back({std::string(effects_[e]->name()), effectSeconds_[e]});
+  }
+  if (!pass.empty()) out.push_back({"pair pass (" + pass + ")", pairPassSeconds_});
   return out;
 }
 

@@ -27,8 +27,9 @@ class Simulation {
   /// Rates (ax, az, drho) for the current positions at time t: kinematics, neighbour search,
   /// closures, boundary, forces. With `checkEach`, returns the name of the first effect after
   /// which some particle holds a non-finite value (the watchdog's diagnosis), else "".
-  /// The neighbour list is built with a skin that covers the whole step (kStepStart), and the
-  /// corrector's evaluation only refreshes its geometry (kMidStep): one search per step.
+  /// At kStepStart the neighbour list of an earlier step is kept (its geometry refreshed) while its skin
+  /// still covers the whole step, else it is rebuilt; the corrector's evaluation (kMidStep) only
+  /// refreshes. The results do not depend on when the list was built (see Neighbours).
   enum class Neighbourhood { kStepStart, kMidStep };
   std::string evaluate(double t, double dt, bool checkEach = false,
                        Neighbourhood neighbourhood = Neighbourhood::kStepStart);
@@ -39,10 +40,12 @@ class Simulation {
   TimeStepLimit chooseDt(double t) const;
   /// Reorders all particles by cell (memory locality for the neighbour loops).
   void sortByCell();
-  /// A bound on how much closer two particles can come within the coming step: dt_max |u|max, with
-  /// dt_max the fixed dt or the acoustic limit cfl h / (c0 + |u|max), which every step respects
-  /// (the predictor moves particles by dt/2 u^n, so pairs close by at most dt_max |u|max).
-  double neighbourSkin() const;
+  /// How far the fastest particle moves in the coming step at most: dt_max |u|max, with dt_max the
+  /// fixed dt or the acoustic limit cfl h / (c0 + |u|max), which every step respects, m.
+  double stepReach(double vmax) const;
+  /// The skin of a new neighbour list: enough for this step, and up to the next sort if that costs
+  /// at most kMaxSkinOverH h, m.
+  double neighbourSkin(double vmax) const;
 
   ParticleSet& particles() { return ps_; }
   const ParticleSet& particles() const { return ps_; }
@@ -52,13 +55,19 @@ class Simulation {
   const RunConstants& constants() const { return k_; }
   const Kernel& kernel() const { return kernel_; }
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
+  /// Wall time per effect; the effects summed in the fused pass share one entry, "pair pass (names)".
   std::vector<EffectTiming> timings() const;
   double neighbourSeconds() const { return neighbourSeconds_; }
+  long neighbourBuilds() const { return neighbourBuilds_; }  // list builds so far (the others were refreshes)
   /// Names of the fields that can be written (core fields and the effects' fields).
   std::vector<std::string> outputFieldNames() const;
 
  private:
   void runStage(Stage stage, StepContext& ctx, bool checkEach, std::string& culprit);
+  /// Builds the neighbour list for a step, or keeps the last one if its skin still covers the step.
+  void updateNeighbours();
+  /// The Force stage with the pair terms in one pass, run where the first of them stands.
+  void runFusedForces(StepContext& ctx);
 
   Scene scene_;
   ParticleSet ps_;
@@ -69,9 +78,15 @@ class Simulation {
   Neighbours nb_;
   std::vector<std::unique_ptr<Effect>> effects_;
   std::vector<double> effectSeconds_;
+  std::vector<bool> fused_;  // effects whose pair term the fused pass has summed
+  double pairPassSeconds_ = 0.0;
   double neighbourSeconds_ = 0.0;
   LazyVelocityGradient gradient_;
   CellList sortCells_;
+  std::vector<double> xBuilt_, zBuilt_;  // positions at the last build of the list, m
+  std::uint64_t builtLayout_ = 0;        // ParticleSet::layout at the last build
+  double builtSkin_ = -1.0;              // skin of the last build, m (< 0: none)
+  long neighbourBuilds_ = 0;
   std::vector<std::uint32_t> order_;
 };
 

@@ -49,6 +49,7 @@ void readResolution(const Params& root, Scene& s) {
   const std::string k = r.choice("kernel", {"cubic_spline", "wendland_c2"}, "cubic_spline");
   s.kernel = parseKernelType(k);
   s.neighboursPerStep = r.choice("neighbour_search", {"per_step", "per_evaluation"}, "per_step") == "per_step";
+  s.fusedPairLoops = r.choice("pair_loops", {"fused", "per_effect"}, "fused") == "fused";
   r.finish();
 }
 

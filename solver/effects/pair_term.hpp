@@ -1,0 +1,75 @@
+#pragma once
+// Force terms that are one sum over each fluid particle's pairs, and the loop that sums any number of
+// them in one pass (the pair arrays and the neighbours' fields are then read once for all of them).
+// Each term lives in its effect's header (effects/pressure_gradient.hpp, ...). The effect's apply() sums
+// its term alone; with the scene's pair_loops = "fused" (the default) Simulation sums all the scene's
+// terms in one pass (effects/pair_pass.cpp), in a fixed order, so the two ways add the same numbers in
+// the same order. A term provides
+//   struct Row                               the accumulators of one particle's row
+//   Row row(i) const                         a fluid particle's row begins
+//   void pair(Row&, const Pair&) const       one listed neighbour
+//   void finish(i, const Row&) const         adds the row's sums to particle i's rates
+// and prepare(StepContext&), which binds it to the current arrays before every pass.
+#include <cstddef>
+#include <cstdint>
+#include <tuple>
+
+#include "core/neighbours.hpp"
+#include "core/particle_set.hpp"
+#include "effects/effect.hpp"
+
+namespace sedsph {
+
+/// One listed pair of the row of particle i, as Neighbours stores it.
+struct Pair {
+  std::uint32_t j;
+  double rx, rz;  // r_i - r_j, m
+  double f;       // grad_i W_ij = f r_ij, 1/m^4
+  double fv;      // f / (|r_ij|^2 + 0.01 h^2), 1/m^6
+};
+
+/// Rows per chunk handed to a thread. Rows are independent sums, so handing them out dynamically
+/// changes no result; it balances the threads (boundary rows, grouped by the cell sort, cost nothing).
+inline constexpr int kRowsPerChunk = 256;
+
+/// Sums the terms over the pairs of every fluid particle (boundary rows are skipped: walls get no
+/// force), finishing each row in the order the terms are given.
+template <class... Term>
+void sumPairs(const ParticleSet& ps, const Neighbours& nb, const Term&... terms) {
+  const auto n = static_cast<std::ptrdiff_t>(ps.size());
+#pragma omp parallel for schedule(dynamic, kRowsPerChunk)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const auto row = static_cast<std::size_t>(i);
+    if (ps.isBoundary(row)) continue;
+    std::tuple<typename Term::Row...> rows{terms.row(row)...};
+    const std::uint32_t kEnd = nb.end[row];
+    for (std::uint32_t k = nb.begin[row]; k < kEnd; ++k) {
+      const Pair q{nb.j[k], nb.rx[k], nb.rz[k], nb.f[k], nb.fv[k]};
+      std::apply([&](auto&... r) { (terms.pair(r, q), ...); }, rows);
+    }
+    std::apply([&](const auto&... r) { (terms.finish(row, r), ...); }, rows);
+  }
+}
+
+/// A Force-stage effect made of one pair term: sums it alone (apply) or offers it to the fused pass.
+/// `Slot` is the term's place in PairTerms.
+template <class Term, Term* PairTerms::*Slot>
+class PairTermEffect : public Effect {
+ public:
+  explicit PairTermEffect(Term term = {}) : term_(term) {}
+  Stage stage() const override { return Stage::Force; }
+  void apply(StepContext& ctx) override {
+    term_.prepare(ctx);
+    sumPairs(ctx.ps, ctx.nb, term_);
+  }
+  bool offerPairTerm(StepContext& ctx, PairTerms& terms) override {
+    term_.prepare(ctx);
+    terms.*Slot = &term_;
+    return true;
+  }
+
+ protected:
+  Term term_;
+};
+
+}  // namespace sedsph
