@@ -32,7 +32,8 @@ struct ArtificialViscosityTerm {
     // mispredict for about half the pairs; the sums are the same (a receding pair adds exactly 0).
     const double vr = std::min((r.vxi - ps->vx[j]) * q.rx + (r.vzi - ps->vz[j]) * q.rz, 0.0);
     // m_j / rho_ij with rho_ij = (rho_i + rho_j)/2; a wall acts as a particle of i's density, volume dr^2.
-    const double massOverRho = ps->isBoundary(j) ? wallVolume : 2.0 * ps->m[j] / (r.rhoi + ps->rho[j]);
+    const bool wall = ps->phase[j] == kNoPhase;  // as isBoundary(j), from an array another term reads too
+    const double massOverRho = wall ? wallVolume : 2.0 * ps->m[j] / (r.rhoi + ps->rho[j]);
     const double c = massOverRho * coef * vr * q.fv;  // -m_j Pi_ij F_ij, fv = F / (r^2 + eta^2)
     r.sx += c * q.rx;
     r.sz += c * q.rz;

@@ -15,7 +15,8 @@ namespace sedsph {
 
 struct DensityDiffusionTerm {
   struct Row {
-    double sum = 0.0, rhoi = 0.0, hydrostaticSlope = 0.0;  // rho0 / c0^2 of i's phase when hydrostatic, s^2/m^2
+    double sum = 0.0, rhoi = 0.0;
+    double hx = 0.0, hz = 0.0;  // rho0 g / c0^2 of i's phase ("fourtakas"; 0 for "molteni"), kg/m^4
     std::uint8_t phase = 0;
   };
   double delta = 0.0;        // dimensionless
@@ -35,13 +36,14 @@ struct DensityDiffusionTerm {
   }
   Row row(std::size_t i) const {
     const std::uint8_t ph = ps->phase[i];
-    return {0.0, ps->rho[i], hydrostatic ? (*phases)[ph].rho0 * invC02 : 0.0, ph};
+    const double slope = hydrostatic ? (*phases)[ph].rho0 * invC02 : 0.0;
+    return {0.0, ps->rho[i], slope * gx, slope * gz, ph};
   }
   void pair(Row& r, const Pair& q) const {
     const std::uint32_t j = q.j;
-    if (ps->isBoundary(j) || ps->phase[j] != r.phase) return;
-    double drho = ps->rho[j] - r.rhoi;
-    if (hydrostatic) drho -= r.hydrostaticSlope * -(gx * q.rx + gz * q.rz);  // -g.r_ij = |g|(z_i - z_j)
+    if (ps->phase[j] != r.phase) return;  // walls have kNoPhase, no fluid phase
+    // rho^H_ji = rho0 (-g . r_ij) / c0^2 = rho0 |g| (z_i - z_j) / c0^2
+    const double drho = ps->rho[j] - r.rhoi + (r.hx * q.rx + r.hz * q.rz);
     // psi_ij . grad_i W_ij = 2 drho (r_ji . r_ij) f / r^2 = -2 drho f
     r.sum += ps->vol[j] * (-2.0) * drho * q.f;
   }
