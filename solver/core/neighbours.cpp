@@ -75,8 +75,6 @@ void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out) {
   const double* __restrict x = ps.x.data();
   const double* __restrict z = ps.z.data();
   const std::uint32_t* __restrict js = out.j.data();
-  double* __restrict rxs = out.rx.data();
-  double* __restrict rzs = out.rz.data();
   double* __restrict ws = out.w.data();
   double* __restrict fs = out.f.data();
   double* __restrict fvs = out.fv.data();
@@ -92,8 +90,6 @@ void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out) {
       const double rx = xi - x[j], rz = zi - z[j], r2 = rx * rx + rz * rz;
       double w, f;
       Kernel::evaluate<T>(std::sqrt(r2), invH, alpha, alphaOverH2, w, f);  // 0 beyond the support
-      rxs[k] = rx;
-      rzs[k] = rz;
       ws[k] = w;
       fs[k] = f;
       fvs[k] = f / (r2 + eta2);
@@ -128,7 +124,7 @@ void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbo
     std::vector<std::size_t> base(blocks + 1, 0);
     for (std::size_t b = 0; b < blocks; ++b) base[b + 1] = base[b] + capacity_[b];
     if (out.j.size() < base[blocks]) {
-      for (auto* v : {&out.rx, &out.rz, &out.w, &out.f, &out.fv}) v->resize(base[blocks]);
+      for (auto* v : {&out.w, &out.f, &out.fv}) v->resize(base[blocks]);
       out.j.resize(base[blocks]);
     }
     bool overflow = false;

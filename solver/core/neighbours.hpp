@@ -1,7 +1,9 @@
 #pragma once
 // Neighbour pairs with their geometry and kernel values, built when the particles have moved too far
 // for the last list (Simulation decides), refreshed for every force evaluation and read by every effect.
-// Effects never evaluate the kernel themselves.
+// Effects never evaluate the kernel themselves. r_ij = r_i - r_j is not stored: a loop computes it from
+// the positions (x[i] - x[j], the expression the refresh uses, so the same bits), which costs less than
+// writing and reading it back.
 #include <cstdint>
 #include <vector>
 
@@ -21,7 +23,6 @@ namespace sedsph {
 struct Neighbours {
   std::vector<std::uint32_t> begin, end;  // size n
   std::vector<std::uint32_t> j;
-  std::vector<double> rx, rz;             // r_ij = r_i - r_j, m
   std::vector<double> w;                  // W(|r_ij|), 1/m^2
   std::vector<double> f;                  // (dW/dr)/r so that grad_i W_ij = f * r_ij, 1/m^4
   std::vector<double> fv;                 // f / (|r_ij|^2 + 0.01 h^2), the viscous terms' factor (eq 7), 1/m^6

@@ -20,7 +20,7 @@
 
 namespace sedsph {
 
-/// One listed pair of the row of particle i, as Neighbours stores it.
+/// One listed pair of the row of particle i.
 struct Pair {
   std::uint32_t j;
   double rx, rz;  // r_i - r_j, m
@@ -42,9 +42,11 @@ void sumPairs(const ParticleSet& ps, const Neighbours& nb, const Term&... terms)
     const auto row = static_cast<std::size_t>(i);
     if (ps.isBoundary(row)) continue;
     std::tuple<typename Term::Row...> rows{terms.row(row)...};
+    const double xi = ps.x[row], zi = ps.z[row];
     const std::uint32_t kEnd = nb.end[row];
     for (std::uint32_t k = nb.begin[row]; k < kEnd; ++k) {
-      const Pair q{nb.j[k], nb.rx[k], nb.rz[k], nb.f[k], nb.fv[k]};
+      const std::uint32_t j = nb.j[k];
+      const Pair q{j, xi - ps.x[j], zi - ps.z[j], nb.f[k], nb.fv[k]};
       std::apply([&](auto&... r) { (terms.pair(r, q), ...); }, rows);
     }
     std::apply([&](const auto&... r) { (terms.finish(row, r), ...); }, rows);

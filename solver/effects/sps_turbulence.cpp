@@ -69,9 +69,11 @@ class SpsTurbulence final : public Effect {
       if (ps.isBoundary(static_cast<std::size_t>(i))) continue;
       // sum_j V_j (tau_i + tau_j) . grad W = tau_i . sum_j V_j grad W + sum_j (V tau)_j . grad W, grad W = f r_ij
       double vx = 0.0, vz = 0.0, sx = 0.0, sz = 0.0;
+      const double xi = ps.x[i], zi = ps.z[i];
       for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) {
-        const Tau& t = tau_[nb.j[k]];
-        const double fx = nb.f[k] * nb.rx[k], fz = nb.f[k] * nb.rz[k];
+        const std::uint32_t j = nb.j[k];
+        const Tau& t = tau_[j];
+        const double fx = nb.f[k] * (xi - ps.x[j]), fz = nb.f[k] * (zi - ps.z[j]);
         vx += t.vol * fx;
         vz += t.vol * fz;
         sx += t.xx * fx + t.xz * fz;

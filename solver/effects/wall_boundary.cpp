@@ -42,13 +42,14 @@ class WallBoundary final : public Effect {
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (!ps.isBoundary(static_cast<std::size_t>(i))) continue;
       double sw = 0.0, sp = 0.0, srx = 0.0, srz = 0.0, svx = 0.0, svz = 0.0;
+      const double xi = ps.x[i], zi = ps.z[i];
       for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) {
         const std::uint32_t j = nb.j[k];  // a fluid neighbour: boundary pairs are not listed
         const double w = nb.w[k];
         sw += w;
         sp += ps.p[j] * w;
-        srx += ps.rho[j] * nb.rx[k] * w;
-        srz += ps.rho[j] * nb.rz[k] * w;
+        srx += ps.rho[j] * (xi - ps.x[j]) * w;  // rho_f r_wf W_wf
+        srz += ps.rho[j] * (zi - ps.z[j]) * w;
         svx += ps.vx[j] * w;
         svz += ps.vz[j] * w;
       }

@@ -45,14 +45,14 @@ TEST(CellList, PairsEqualBruteForce) {
   EXPECT_EQ(nb.pairs, brute.size());
   ASSERT_GT(brute.size(), 3000u);  // the sample is dense enough to test something
 
-  // Geometry and kernel values stored with each pair.
+  // Kernel values stored with each pair.
   for (std::size_t i = 0; i < ps.size(); i += 97)
     for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) {
       const auto j = nb.j[k];
-      EXPECT_DOUBLE_EQ(nb.rx[k], ps.x[i] - ps.x[j]);
-      EXPECT_DOUBLE_EQ(nb.rz[k], ps.z[i] - ps.z[j]);
-      const double w = kernel.w(std::hypot(nb.rx[k], nb.rz[k]));  // sqrt(r^2) vs hypot: ulp-level
+      const double r = std::hypot(ps.x[i] - ps.x[j], ps.z[i] - ps.z[j]);
+      const double w = kernel.w(r);  // sqrt(r^2) vs hypot: ulp-level
       EXPECT_NEAR(nb.w[k], w, 1e-12 * w);
+      EXPECT_NEAR(nb.f[k], kernel.f(r), 1e-12 * std::abs(kernel.f(r)));
     }
 }
 
