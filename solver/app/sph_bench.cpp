@@ -1,8 +1,10 @@
 // sph-bench: particle-steps per second of a scene (default cases/dam_break_dry), after a warm-up,
 // for each thread count asked, with the share of each effect and of the neighbour search.
-//   sph-bench [SCENE...] [--steps N] [--warmup N] [--threads 1,2] [--scaling]
+//   sph-bench [SCENE...] [--steps N] [--warmup N] [--threads 1,2] [--scaling] [--per-effect]
 // --scaling also runs each scene at dr/2 and dr/4 (one thread) and prints the cost per particle-step:
-// it should stay flat (cost per step growing as N, not faster).
+// it should stay flat (cost per step growing as N, not faster). --per-effect runs the pair terms in one
+// loop each (pair_loops = "per_effect"), so that their shares show one by one; the fused pass (the
+// default) reports them as one "pair pass".
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
@@ -10,6 +12,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 
 #include "core/simulation.hpp"
 #include "integrate/predictor_corrector.hpp"
@@ -23,7 +27,7 @@ struct Figures {
   std::vector<sedsph::EffectTiming> effects;
 };
 
-Figures measure(const std::string& scenePath, int threads, int warmup, int steps) {
+Figures measure(const std::string& scenePath, const std::string& label, int threads, int warmup, int steps) {
   omp_set_num_threads(threads);
   sedsph::Simulation sim(sedsph::readScene(scenePath));
   sedsph::PredictorCorrector pc;
@@ -45,7 +49,7 @@ Figures measure(const std::string& scenePath, int threads, int warmup, int steps
   for (std::size_t e = 0; e < f.effects.size(); ++e) f.effects[e].seconds -= before[e].seconds;
   f.pairs = static_cast<double>(sim.neighbours().pairs);
   std::printf("%-40s threads %d: %zu particles, %d steps, %.3f s wall, %.3g particle-steps/s, %.3g pairs/s\n",
-              scenePath.c_str(), threads, sim.particles().size(), steps, f.seconds,
+              label.c_str(), threads, sim.particles().size(), steps, f.seconds,
               static_cast<double>(sim.particles().size()) * steps / f.seconds,
               2.0 * f.pairs * steps / f.seconds);  // two evaluations per step
   double accounted = f.neighbourSeconds;
@@ -56,11 +60,12 @@ Figures measure(const std::string& scenePath, int threads, int warmup, int steps
   return f;
 }
 
-/// A variant of `scene` at spacing dr (a scene file with `base` in the system's temporary directory).
-std::string atSpacing(const std::string& scene, double dr, int index) {
+/// A variant of `scene` with these [resolution] keys (a scene file with `base` in the system's
+/// temporary directory).
+std::string variant(const std::string& scene, const std::string& resolution, const std::string& name) {
   namespace fs = std::filesystem;
-  const fs::path file = fs::temp_directory_path() / ("sph_bench_scaling_" + std::to_string(index) + ".toml");
-  std::ofstream(file) << "base = \"" << fs::absolute(scene).string() << "\"\n[resolution]\ndr = " << dr << "\n";
+  const fs::path file = fs::temp_directory_path() / ("sph_bench_" + name + ".toml");
+  std::ofstream(file) << "base = \"" << fs::absolute(scene).string() << "\"\n[resolution]\n" << resolution << "\n";
   return file.string();
 }
 
@@ -69,7 +74,9 @@ void scaling(const std::string& scene, int warmup, int steps) {
   std::printf("scaling of %s (1 thread): cost per particle-step should stay flat as dr halves\n", scene.c_str());
   for (int k = 0; k < 3; ++k) {
     const double d = dr / static_cast<double>(1 << k);
-    const std::string file = atSpacing(scene, d, k);
+    std::ostringstream spacing;
+    spacing << "dr = " << std::setprecision(12) << d;
+    const std::string file = variant(scene, spacing.str(), "scaling_" + std::to_string(k));
     omp_set_num_threads(1);
     sedsph::Simulation sim(sedsph::readScene(file));
     const std::size_t n = sim.particles().size();
@@ -100,8 +107,9 @@ int main(int argc, char** argv) {
   app.add_option("--steps", steps, "measured steps (default 200)");
   app.add_option("--warmup", warmup, "steps before measuring (default 20)");
   app.add_option("--threads", threads, "thread counts (default 1,2)")->delimiter(',');
-  bool scale = false;
+  bool scale = false, perEffect = false;
   app.add_flag("--scaling", scale, "also run each scene at dr/2 and dr/4: cost per particle-step");
+  app.add_flag("--per-effect", perEffect, "one loop per pair term, to show each effect's share");
   CLI11_PARSE(app, argc, argv);
   try {
     if (scale) {
@@ -110,11 +118,13 @@ int main(int argc, char** argv) {
     }
     for (const auto& s : scenes) {
       double one = 0.0;
+      const std::string file = perEffect ? variant(s, "pair_loops = \"per_effect\"", "per_effect") : s;
       for (int t : threads) {
-        const Figures f = measure(s, t, warmup, steps);
+        const Figures f = measure(file, perEffect ? s + " (per effect)" : s, t, warmup, steps);
         if (t == 1) one = f.seconds;
         if (t > 1 && one > 0.0) std::printf("    speed-up %d threads / 1 thread: %.2f\n", t, one / f.seconds);
       }
+      if (perEffect) std::filesystem::remove(file);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sph-bench: %s\n", e.what());
