@@ -35,6 +35,7 @@ Simulation::Simulation(Scene scene)
   for (auto& e : effects_) e->declareFields(ps_.extra);
   effectSeconds_.assign(effects_.size(), 0.0);
   fused_.assign(effects_.size(), false);
+  offered_.assign(effects_.size(), false);
   if (scene_.initialPressure == InitialPressure::Hydrostatic) initialiseHydrostatic(scene_, phases_, ps_);
   StepContext ctx{ps_, nb_, kernel_, phases_, k_, 0.0, 0.0, &gradient_};
   for (auto& e : effects_) e->start(ctx);
@@ -56,9 +57,11 @@ std::vector<std::string> Simulation::outputFieldNames() const {
 
 void Simulation::runFusedForces(StepContext& ctx) {
   PairTerms terms;
-  std::vector<bool> offered(effects_.size(), false);
+  std::vector<bool>& offered = offered_;  // sized once in the constructor: no allocation in the step
+  const auto offers = Clock::now();
   for (std::size_t e = 0; e < effects_.size(); ++e)
-    if (effects_[e]->stage() == Stage::Force) offered[e] = effects_[e]->offerPairTerm(ctx, terms);
+    offered[e] = effects_[e]->stage() == Stage::Force && effects_[e]->offerPairTerm(ctx, terms);
+  pairPassSeconds_ += since(offers);
   bool summed = false;
   for (std::size_t e = 0; e < effects_.size(); ++e) {
     if (effects_[e]->stage() != Stage::Force) continue;
@@ -156,7 +159,9 @@ constexpr double kMaxSkinOverH = 0.1;
 }  // namespace
 
 double Simulation::stepReach(double vmax) const {
-  const double dtMax = scene_.time.fixedDt ? *scene_.time.fixedDt : scene_.time.cfl * k_.h / (k_.c0 + vmax);
+  // cfl h / c0 bounds every acoustic step: chooseDt takes |u|max over the fluid only, which a faster
+  // wall (the gate) can exceed, so cfl h / (c0 + vmax) with this vmax would not be a bound.
+  const double dtMax = scene_.time.fixedDt ? *scene_.time.fixedDt : scene_.time.cfl * k_.h / k_.c0;
   return dtMax * vmax;
 }
 

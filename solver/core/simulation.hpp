@@ -40,8 +40,8 @@ class Simulation {
   TimeStepLimit chooseDt(double t) const;
   /// Reorders all particles by cell (memory locality for the neighbour loops).
   void sortByCell();
-  /// How far the fastest particle moves in the coming step at most: dt_max |u|max, with dt_max the
-  /// fixed dt or the acoustic limit cfl h / (c0 + |u|max), which every step respects, m.
+  /// How far the fastest particle (wall or fluid) moves in the coming step at most: dt_max |u|max, with
+  /// dt_max the fixed dt or cfl h / c0, a bound on the acoustic limit every step respects, m.
   double stepReach(double vmax) const;
   /// The skin of a new neighbour list: enough for this step, and up to the next sort if that costs
   /// at most kMaxSkinOverH h, m.
@@ -78,7 +78,8 @@ class Simulation {
   Neighbours nb_;
   std::vector<std::unique_ptr<Effect>> effects_;
   std::vector<double> effectSeconds_;
-  std::vector<bool> fused_;  // effects whose pair term the fused pass has summed
+  std::vector<bool> fused_;    // effects whose pair term the fused pass has summed
+  std::vector<bool> offered_;  // scratch of runFusedForces: offered their term in this evaluation
   double pairPassSeconds_ = 0.0;
   double neighbourSeconds_ = 0.0;
   LazyVelocityGradient gradient_;
