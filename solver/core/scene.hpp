@@ -73,7 +73,7 @@ struct Scene {
   double dr = 0.01;      // m
   double hOverDr = 1.2;
   KernelType kernel = KernelType::CubicSpline;
-  bool neighboursPerStep = true;  // one search per step with a skin; false: one per force evaluation
+  bool neighboursPerStep = true;  // a list kept over steps while its skin covers them; false: one per evaluation
   bool fusedPairLoops = true;     // the pair terms summed in one pass; false: one loop per effect
   Vec2 gravity{0.0, -9.81};  // m/s^2
   EosSpec eos;
