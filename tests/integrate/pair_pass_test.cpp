@@ -4,7 +4,7 @@
 // dam break (laminar viscosity, gate), the dry dam break with DualSPHysics' settings (artificial
 // viscosity, Wendland kernel) and the jet on sediment (Bingham rigid particles, SPS, two densities).
 // Both ways add the same numbers in the same order, so the agreement is expected to be exact; the bound,
-// 1e-9 dr over 400-1000 steps, allows the compiler to contract a multiply-add differently in the two
+// 1e-9 dr over 900-2600 steps, allows the compiler to contract a multiply-add differently in the two
 // loops (a difference of one rounding, 1e-16 relative, grows by at most a few decades in that many steps).
 #include <gtest/gtest.h>
 
