@@ -57,16 +57,15 @@ std::vector<std::string> Simulation::outputFieldNames() const {
 
 void Simulation::runFusedForces(StepContext& ctx) {
   PairTerms terms;
-  std::vector<bool>& offered = offered_;  // sized once in the constructor: no allocation in the step
   const auto offers = Clock::now();
   for (std::size_t e = 0; e < effects_.size(); ++e)
-    offered[e] = effects_[e]->stage() == Stage::Force && effects_[e]->offerPairTerm(ctx, terms);
+    offered_[e] = effects_[e]->stage() == Stage::Force && effects_[e]->offerPairTerm(ctx, terms);
   pairPassSeconds_ += since(offers);
   bool summed = false;
   for (std::size_t e = 0; e < effects_.size(); ++e) {
     if (effects_[e]->stage() != Stage::Force) continue;
     const auto t0 = Clock::now();
-    if (!offered[e]) {
+    if (!offered_[e]) {
       effects_[e]->apply(ctx);
       effectSeconds_[e] += since(t0);
     } else if (!summed) {
@@ -74,7 +73,7 @@ void Simulation::runFusedForces(StepContext& ctx) {
       pairPassSeconds_ += since(t0);
       summed = true;
     }
-    fused_[e] = fused_[e] || offered[e];
+    fused_[e] = fused_[e] || offered_[e];
   }
 }
 
@@ -100,7 +99,7 @@ std::string Simulation::evaluate(double t, double dt, bool checkEach, Neighbourh
     search_.build(ps_, kernel_, nb_);  // the straightforward search, for every evaluation
     ++neighbourBuilds_;
   }
-  else if (neighbourhood == Neighbourhood::kMidStep && builtSkin_ >= 0.0 && builtLayout_ == ps_.layout)
+  else if (neighbourhood == Neighbourhood::kMidStep && listMatchesParticles())
     NeighbourSearch::refresh(ps_, kernel_, nb_);
   else
     updateNeighbours();
@@ -176,7 +175,7 @@ double Simulation::neighbourSkin(double vmax) const {
 
 void Simulation::updateNeighbours() {
   const std::size_t n = ps_.size();
-  const bool same = builtSkin_ >= 0.0 && builtLayout_ == ps_.layout && xBuilt_.size() == n;
+  const bool same = listMatchesParticles();
   double v2max = 0.0, d2max = 0.0;
   const auto count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static) reduction(max : v2max, d2max)

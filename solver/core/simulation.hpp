@@ -40,12 +40,6 @@ class Simulation {
   TimeStepLimit chooseDt(double t) const;
   /// Reorders all particles by cell (memory locality for the neighbour loops).
   void sortByCell();
-  /// How far the fastest particle (wall or fluid) moves in the coming step at most: dt_max |u|max, with
-  /// dt_max the fixed dt or cfl h / c0, a bound on the acoustic limit every step respects, m.
-  double stepReach(double vmax) const;
-  /// The skin of a new neighbour list: enough for this step, and up to the next sort if that costs
-  /// at most kMaxSkinOverH h, m.
-  double neighbourSkin(double vmax) const;
 
   ParticleSet& particles() { return ps_; }
   const ParticleSet& particles() const { return ps_; }
@@ -66,6 +60,14 @@ class Simulation {
   void runStage(Stage stage, StepContext& ctx, bool checkEach, std::string& culprit);
   /// Builds the neighbour list for a step, or keeps the last one if its skin still covers the step.
   void updateNeighbours();
+  /// A list has been built for the particles as they are now indexed (none added, removed or sorted since).
+  bool listMatchesParticles() const { return builtSkin_ >= 0.0 && builtLayout_ == ps_.layout; }
+  /// How far the fastest particle (wall or fluid) moves in the coming step at most: dt_max |u|max, with
+  /// dt_max the fixed dt or cfl h / c0, a bound on the acoustic limit every step respects, m.
+  double stepReach(double vmax) const;
+  /// The skin of a new neighbour list: enough for this step, and up to the next sort if that costs
+  /// at most kMaxSkinOverH h, m.
+  double neighbourSkin(double vmax) const;
   /// The Force stage with the pair terms in one pass, run where the first of them stands.
   void runFusedForces(StepContext& ctx);
 
@@ -79,7 +81,7 @@ class Simulation {
   std::vector<std::unique_ptr<Effect>> effects_;
   std::vector<double> effectSeconds_;
   std::vector<bool> fused_;    // effects whose pair term the fused pass has summed
-  std::vector<bool> offered_;  // scratch of runFusedForces: offered their term in this evaluation
+  std::vector<bool> offered_;  // scratch of runFusedForces (sized once: no allocation in the step)
   double pairPassSeconds_ = 0.0;
   double neighbourSeconds_ = 0.0;
   LazyVelocityGradient gradient_;

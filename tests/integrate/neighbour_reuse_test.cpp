@@ -38,8 +38,7 @@ TEST(NeighbourReuse, GivesTheBytesOfASearchPerEvaluation) {
   for (std::size_t k = 0; k < fa.size(); ++k) {
     const test::Frame a = test::readFrame(fa[k]), b = test::readFrame(fb[k]);
     ASSERT_EQ(a.id, b.id);
-    for (std::size_t i = 0; i < a.size(); ++i)
-      worst = std::max(worst, std::hypot(a.x[i] - b.x[i], a.z[i] - b.z[i]));
+    worst = std::max(worst, test::largestDistance(a, b));
   }
   EXPECT_EQ(worst, 0.0) << "largest distance " << worst / dr << " dr";
   for (std::size_t k = 0; k < fa.size(); ++k) EXPECT_TRUE(test::readText(fa[k]) == test::readText(fb[k])) << fa[k];

@@ -26,10 +26,9 @@ double worstDistance(const std::string& a, const std::string& b) {
     const test::Frame x = test::readFrame(fa[k]), y = test::readFrame(fb[k]);
     EXPECT_EQ(x.id, y.id);
     if (x.id != y.id) return INFINITY;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      worst = std::max(worst, std::hypot(x.x[i] - y.x[i], x.z[i] - y.z[i]));
+    worst = std::max(worst, test::largestDistance(x, y));
+    for (std::size_t i = 0; i < x.size(); ++i)
       EXPECT_NEAR(x.rho[i], y.rho[i], 1e-9 * x.rho[i]) << fa[k] << " particle " << i;
-    }
   }
   return worst;
 }

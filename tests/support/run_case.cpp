@@ -8,7 +8,9 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +105,13 @@ std::vector<std::string> framesOf(const std::string& runDir) {
   for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), file); it != std::sregex_iterator(); ++it)
     out.push_back(runDir + "/" + (*it)[1].str());
   return out;
+}
+
+double largestDistance(const Frame& a, const Frame& b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    worst = std::max(worst, std::hypot(a.x[i] - b.x[i], a.z[i] - b.z[i]));
+  return worst;
 }
 
 std::string readText(const std::string& path) {

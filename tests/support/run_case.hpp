@@ -34,6 +34,8 @@ struct Frame {
   std::size_t size() const { return x.size(); }
 };
 Frame readFrame(const std::string& path);
+/// Largest distance between the positions of particle i in two frames of the same particles, m.
+double largestDistance(const Frame& a, const Frame& b);
 /// Paths of the frames a run's particles.pvd lists, in order.
 std::vector<std::string> framesOf(const std::string& runDir);
 std::string readText(const std::string& path);
