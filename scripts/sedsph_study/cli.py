@@ -25,8 +25,9 @@ def parse(argv):
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("study", help="study file (TOML), e.g. cases/dam_break_wet/convergence.toml")
     p.add_argument("--background", action="store_true", help="detach (nohup), log to RUNS_ROOT/study.log")
-    p.add_argument("--threads", type=int, default=os.cpu_count() or 1,
-                   help="threads per solver run (default: all cores)")
+    p.add_argument("--threads", type=int, default=None,
+                   help="threads per solver run (default: the solver's own choice, all cores or one, whichever "
+                        "it measures faster; the results are the same bytes)")
     p.add_argument("--report-only", action="store_true", help="run no solver: extract and report complete runs")
     p.add_argument("--status", action="store_true", help="where the study stands (runs, background process, log)")
     p.add_argument("--stop", action="store_true", help="stop the background study and its solver")
@@ -36,7 +37,7 @@ def parse(argv):
     p.add_argument("--report", help="report directory (default: RUNS_ROOT/report)")
     p.add_argument("--no-render", action="store_true", help="no ParaView renders in the report")
     a = p.parse_args(argv)
-    if a.threads < 1:
+    if a.threads is not None and a.threads < 1:
         p.error("--threads must be >= 1")
     return a
 

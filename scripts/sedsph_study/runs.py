@@ -72,7 +72,9 @@ def plan(run):
 
 def command(run, action, sph_solve, threads):
     scene = repo_relative(run.scene)
-    cmd = [sph_solve, scene, "--threads", str(threads), "--progress", str(PROGRESS_S)]
+    cmd = [sph_solve, scene, "--progress", str(PROGRESS_S)]
+    if threads is not None:   # otherwise the solver chooses (and changes its choice when the machine gets busy)
+        cmd += ["--threads", str(threads)]
     if action in (RESUME, EXTEND):
         cmd += ["--restart", run.path]
     else:
