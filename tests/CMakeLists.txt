@@ -91,7 +91,8 @@ sedsph_test(effects_tests unit
   effects/continuity_test.cpp
   effects/density_diffusion_test.cpp
   effects/wall_boundary_test.cpp
-  effects/tait_eos_test.cpp)
+  effects/tait_eos_test.cpp
+  effects/crossing_event_test.cpp)
 # The fused pair pass against one loop per effect (runs of three scenes).
 sedsph_test(effects_case_tests cases effects/pair_pass_test.cpp)
 sedsph_test(rheology_unit_tests unit

@@ -60,7 +60,8 @@ const std::vector<EffectInfo>& effectCatalogue() {
        makeOutflow},
       {"crossing_event", "records when a phase first crosses a line (e.g. overtopping_start)",
        "event: its name in summary.json; phase: the phase watched; x: the line, m; "
-       "z_min: only particles above this height count, m (no limit)",
+       "z_min: only particles above this height count, m (no limit); min_area: the area of the phase there "
+       "that makes the event, m^2 per unit width (0: the first particle)",
        makeCrossingEvent},
       {"sediment_budget", "per frame: the sediment area in the domain and deposited past a section",
        "phases: the sediment phases; deposit_from_x: the section a deposit is counted from, m (none)",
