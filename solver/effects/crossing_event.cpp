@@ -5,6 +5,7 @@
 // upstream face and throws a few particles over the crest long before the reservoir overflows (at dr =
 // 0.005 m, 7.5e-4 m^2 of them at 1.3-1.6 s; docs/method.md, "The overtopping event"). Recorded in
 // summary.json "events", where extract-profile --time-origin finds it.
+#include <cmath>
 #include <istream>
 #include <limits>
 #include <ostream>
@@ -59,7 +60,8 @@ std::unique_ptr<Effect> makeCrossingEvent(const EffectBuild& b) {
   const double x = b.params.number("x");
   const double zMin = b.params.number("z_min", -std::numeric_limits<double>::max());
   const double minArea = b.params.number("min_area", 0.0);
-  if (!(minArea >= 0.0 && minArea < 1e6)) b.params.fail("min_area", "must be an area >= 0 (m^2 per unit width)");
+  if (!(minArea >= 0.0 && std::isfinite(minArea)))
+    b.params.fail("min_area", "must be a finite area >= 0 (m^2 per unit width)");
   return std::make_unique<CrossingEvent>(event, static_cast<std::uint8_t>(idx), x, zMin, minArea);
 }
 

@@ -34,7 +34,10 @@ TEST(CrossingEvent, FiresOnlyOnceThePhaseThereHoldsTheArea) {
   EXPECT_FALSE(fires("min_area = " + std::to_string(2.5 * kParticleArea)));  // 3 would be needed
 }
 
-TEST(CrossingEvent, ANegativeAreaIsBadInput) { EXPECT_ANY_THROW(fires("min_area = -1e-3")); }
+TEST(CrossingEvent, ANegativeOrInfiniteAreaIsBadInput) {
+  EXPECT_ANY_THROW(fires("min_area = -1e-3"));
+  EXPECT_ANY_THROW(fires("min_area = inf"));
+}
 
 }  // namespace
 }  // namespace sedsph
