@@ -61,7 +61,9 @@ const std::vector<EffectInfo>& effectCatalogue() {
       {"crossing_event", "records when a phase first crosses a line (e.g. overtopping_start)",
        "event: its name in summary.json; phase: the phase watched; x: the line, m; "
        "z_min: only particles above this height count, m (no limit); min_area: the area of the phase there "
-       "that makes the event, m^2 per unit width (0: the first particle)",
+       "that makes the event, m^2 per unit width (0: the first particle); min_discharge: instead, the discharge "
+       "of the phase over the band discharge_from <= x < x that makes it, m^2/s per unit width; discharge_from: "
+       "the band's upstream end, m; averaging_time: of the discharge's running mean, s (0.1)",
        makeCrossingEvent},
       {"sediment_budget", "per frame: the sediment area in the domain and deposited past a section",
        "phases: the sediment phases; deposit_from_x: the section a deposit is counted from, m (none)",

@@ -4,7 +4,9 @@
 // with 0.6 Pa s. The discharge variants are measured from their own overtopping; the rheology variants share
 // case 1's inflow and filling, so they are measured at case 1's time: without yield stress (case 2) the
 // embankment slumps under its own weight before the water arrives, and the water never passes over a crest
-// at 0.15 m, the overtopping event of the scene (measured: crest 0.086 m at 2 s). Label "slow": five runs of
+// at 0.15 m, the overtopping event of the scene (measured: crest 0.086 m at 2 s). The event is the overflow,
+// the crest's discharge reaching a quarter of the inflow's, not the inflow bore's runup over the crest,
+// which comes 2 s earlier at 15 and 20 L/s (docs/method.md, "The overtopping event"). Label "slow": five runs of
 // 11 s simulated (about 17 minutes on two cores). Set SEDSPH_BREACH_RUNS=DIR to reuse runs made before
 // (subdirectories named as the scenes below).
 #include <gtest/gtest.h>
@@ -25,7 +27,7 @@ namespace {
 
 /// The paper's second profile time after overtopping, s (paper 7.2, Fig 5).
 constexpr double kTime = 5.7;
-/// Long enough for the slowest-filling variant: filling ~4.3 s (0.24 m^2 at q = 0.0566 m^2/s) + 5.7 s.
+/// Long enough for the slowest-filling variant: the reservoir overflows at about 3.5 s at 11.31 L/s, + 5.7 s.
 constexpr double kEnd = 11.0;
 
 /// The embankment's footprint, m: upstream and downstream toes (cases/embankment_breach/scene.toml).
