@@ -36,7 +36,7 @@ sedsph_test(core_tests unit
   core/initial_state_test.cpp)
 # The neighbour list kept over steps gives the bytes of a search per evaluation (two runs of a dam break).
 sedsph_test(core_case_tests cases core/neighbour_reuse_test.cpp)
-sedsph_test(integrate_tests cases integrate/motion_test.cpp)
+sedsph_test(integrate_tests cases integrate/motion_test.cpp integrate/time_scheme_test.cpp)
 # The run's own choice of threads: its logic on a model machine, and a run that switches gives the bytes of one.
 sedsph_test(run_tests cases run/thread_choice_test.cpp)
 sedsph_test(io_tests io

@@ -29,10 +29,17 @@ bool PredictorCorrector::restoreStart(ParticleSet& ps) const {
 
 TimeStepLimit PredictorCorrector::step(Simulation& sim, double t, double maxDt, bool sort, bool evaluated) {
   ParticleSet& ps = sim.particles();
-  // Rates are evaluated after any reordering, so that a restarted run (which loads the unsorted state)
-  // sums every neighbour list in the same order as the uninterrupted one.
-  if (sort) sim.sortByCell();
-  if (sort || !evaluated) sim.evaluate(t, 0.0);
+  const bool oneEvaluation = sim.scene().time.scheme == TimeScheme::OneEvaluation;
+  if (sort) sim.sortByCell();  // the rates of the last evaluation are reordered with the particles
+  if (oneEvaluation) {
+    // The latest rates known: the corrector's of the previous step, or the current state's after a frame.
+    // Only a fresh start (or a restart, which evaluates as the uninterrupted run did for its frame) has none.
+    if (!evaluated && !haveRates_) sim.evaluate(t, 0.0);
+  } else if (sort || !evaluated) {
+    // Rates are evaluated after any reordering, so that a restarted run (which loads the unsorted state)
+    // sums every neighbour list in the same order as the uninterrupted one.
+    sim.evaluate(t, 0.0);
+  }
   TimeStepLimit lim = sim.chooseDt(t);
   if (lim.dt >= maxDt) lim = {maxDt, "output"};
   const double dt = lim.dt, half = 0.5 * dt;
@@ -56,7 +63,10 @@ TimeStepLimit PredictorCorrector::step(Simulation& sim, double t, double maxDt, 
     ps.vz[i] += half * ps.az[i];
   }
 
-  sim.evaluate(t + half, dt, false, Simulation::Neighbourhood::kMidStep);
+  // With one evaluation a step it is also the step's check of the neighbour list (kept or rebuilt).
+  sim.evaluate(t + half, dt, false,
+               oneEvaluation ? Simulation::Neighbourhood::kStepStart : Simulation::Neighbourhood::kMidStep);
+  haveRates_ = true;
 
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {

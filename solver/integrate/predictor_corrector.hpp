@@ -3,7 +3,12 @@
 // midpoint form (docs/sources.md#predictor-corrector), two force evaluations per step:
 //   predict  u^{n+1/2} = u^n + dt/2 a^n,   rho^{n+1/2} = rho^n + dt/2 D^n,   r^{n+1/2} = r^n + dt/2 u^n
 //   correct  u^{n+1} = u^n + dt a^{n+1/2}, rho^{n+1} = rho^n + dt D^{n+1/2},  r^{n+1} = r^n + dt (u^n + u^{n+1})/2
-// The position update is paper eq 13. Rigid sediment (rigid::kShearOnly) takes the same path with only
+// The position update is paper eq 13. With [time] scheme = "one_evaluation" the predictor takes the latest
+// rates known instead of a^n and D^n: those of the previous step's corrector, a^{n-1/2} (the current state's
+// after an output frame); the step stays second order (the predicted state is off by O(dt^2)) at one force
+// evaluation instead of two, but amplifies an undamped oscillation more: it takes CFL 0.2 where the
+// paper's scheme takes 0.25 (docs/method.md, "Time stepping").
+// Rigid sediment (rigid::kShearOnly) takes the same path with only
 // its shear acceleration (eqs 16-17), because pressure and gravity skip it; frozen sediment
 // (rigid::kFrozen) stays where it is with zero velocity. Wall bodies move kinematically with
 // the velocity their motion effect sets; inflow-buffer particles move at their prescribed velocity while
@@ -28,6 +33,7 @@ class PredictorCorrector {
   void saveStart(const ParticleSet& ps);
   std::vector<double> x0_, z0_, vx0_, vz0_, rho0_;
   std::uint64_t layout0_ = 0;  // ParticleSet::layout of the saved state
+  bool haveRates_ = false;     // a corrector has evaluated rates (kept for the next predictor)
 };
 
 }  // namespace sedsph

@@ -47,8 +47,13 @@ struct EosSpec {
   std::optional<double> velocityScale;  // m/s; else sqrt(2 g H) of the initial fluid
 };
 
+/// How a step takes its first rates: evaluated for the state at its start (the paper's predictor-corrector,
+/// two force evaluations a step), or the latest known, those of the previous step's corrector (one a step).
+enum class TimeScheme { PredictorCorrector, OneEvaluation };
+
 struct TimeSpec {
   double end = 1.0;                // s
+  TimeScheme scheme = TimeScheme::PredictorCorrector;
   double cfl = 0.25;
   double viscousFactor = 0.125;
   double forceFactor = 0.25;

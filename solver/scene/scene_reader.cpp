@@ -153,6 +153,9 @@ void readWalls(const Params& root, Scene& s) {
 void readTime(const Params& root, Scene& s) {
   const Params t = root.table("time");
   s.time.end = t.positive("end");
+  s.time.scheme = t.choice("scheme", {"predictor_corrector", "one_evaluation"}, "predictor_corrector") == "one_evaluation"
+                      ? TimeScheme::OneEvaluation
+                      : TimeScheme::PredictorCorrector;
   s.time.cfl = t.positive("cfl", constants::kCflFactor);
   s.time.viscousFactor = t.positive("viscous_factor", constants::kViscousDtFactor);
   s.time.forceFactor = t.positive("force_factor", constants::kForceDtFactor);

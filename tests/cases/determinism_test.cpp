@@ -8,9 +8,10 @@
 namespace sedsph {
 namespace {
 
-std::string coarseWetDamBreak(const std::string& dir) {
+std::string coarseWetDamBreak(const std::string& dir, const std::string& scheme = "predictor_corrector") {
   return test::variant(dir, "wet.toml", test::source("cases/dam_break_wet/scene.toml"),
-                       "[resolution]\ndr = 0.004\n[time]\nend = 0.06\noutput_interval = 0.01\nsort_interval = 7\n");
+                       "[resolution]\ndr = 0.004\n[time]\nend = 0.06\noutput_interval = 0.01\nsort_interval = 7\n"
+                       "scheme = \"" + scheme + "\"\n");
 }
 
 void expectSameFrames(const std::string& a, const std::string& b) {
@@ -48,6 +49,26 @@ TEST(Restart, ResumedRunEqualsTheUninterruptedRun) {
   const auto r = test::solve({scene, "--restart", dir + "/split", "--threads", "1", "--quiet"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   expectSameFrames(dir + "/whole", dir + "/split");
+}
+
+// One evaluation a step keeps the corrector's rates for the next predictor: they are not in the checkpoint,
+// but the uninterrupted run evaluated the state of its frame, as the restarted run does; and the rates
+// follow the particles through every reordering.
+TEST(Restart, OneEvaluationSchemeResumesAndIgnoresTheThreadCount) {
+  const std::string dir = test::scratchDir("restart_one_evaluation");
+  const std::string scene = coarseWetDamBreak(dir, "one_evaluation");
+  ASSERT_EQ(test::solve({scene, "--out", dir + "/whole", "--threads", "1", "--quiet"}).exitCode, 0);
+  ASSERT_EQ(test::solve({scene, "--out", dir + "/two", "--threads", "2", "--quiet"}).exitCode, 0);
+  ASSERT_EQ(test::solve({scene, "--out", dir + "/split", "--threads", "1", "--quiet", "--end", "0.03"}).exitCode, 0);
+  const auto r = test::solve({scene, "--restart", dir + "/split", "--threads", "1", "--quiet"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  expectSameFrames(dir + "/whole", dir + "/two");
+  expectSameFrames(dir + "/whole", dir + "/split");
+  // It is a different scheme: the frames after the first differ from the predictor-corrector's.
+  const std::string paper = coarseWetDamBreak(test::scratchDir("restart_one_evaluation_paper"));
+  ASSERT_EQ(test::solve({paper, "--out", dir + "/paper", "--threads", "1", "--quiet", "--end", "0.01"}).exitCode, 0);
+  EXPECT_FALSE(test::readText(test::framesOf(dir + "/paper").back()) ==
+               test::readText(test::framesOf(dir + "/whole")[1]));
 }
 
 TEST(Restart, RefusesAChangedScene) {

@@ -1,6 +1,7 @@
 // A water block dropped on a Bingham sand bed (cases/jet_on_sediment: a 2 m/s impact, SPS water, the
 // two-part sand) stays finite and bounded: no particle through a wall, speeds bounded by the fall, no
-// energy created, the viscosity bounded, no collapse of the time step.
+// energy created, the viscosity bounded, no collapse of the time step; with the paper's two force
+// evaluations a step and with one ([time] scheme = "one_evaluation", at CFL 0.2).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,10 +17,11 @@ constexpr double kFall = 0.21;                    // m, block bottom to bed top
 constexpr double kMuSwitch = 101.0 * 0.6;         // (alpha + 1) mu0, Pa s
 const double kImpact = std::sqrt(2.0 * kG * kFall);  // 2.03 m/s
 
-TEST(JetOnSediment, ImpactStaysBounded) {
-  const std::string dir = test::scratchDir("jet_on_sediment");
-  const auto r = test::solve({test::source("cases/jet_on_sediment/scene.toml"), "--out", dir + "/run", "--threads",
-                              "1", "--quiet", "--progress", "0"});
+void impactStaysBounded(const std::string& scheme, double cfl) {
+  const std::string dir = test::scratchDir("jet_on_sediment_" + scheme);
+  const std::string scene = test::variant(dir, "jet.toml", test::source("cases/jet_on_sediment/scene.toml"),
+                                          "[time]\nscheme = \"" + scheme + "\"\ncfl = " + std::to_string(cfl) + "\n");
+  const auto r = test::solve({scene, "--out", dir + "/run", "--threads", "1", "--quiet", "--progress", "0"});
   ASSERT_EQ(r.exitCode, 0) << r.output;  // the watchdog saw no non-finite value, density or wall failure
   const auto paths = test::framesOf(dir + "/run");
   ASSERT_EQ(paths.size(), 11u);
@@ -59,13 +61,18 @@ TEST(JetOnSediment, ImpactStaysBounded) {
   EXPECT_GT(vmax, 0.9 * kImpact);  // the block did fall
   EXPECT_GT(yieldedMax, 50);       // and the bed yielded under it
   // dt never collapses: acoustic throughout, and the fastest particle of any step (from the smallest
-  // step, 0.25 h / (c0 + |u|max)) below 3 x the impact speed. At the instant of impact the edge jets of a
+  // step, cfl h / (c0 + |u|max)) below 3 x the impact speed. At the instant of impact the edge jets of a
   // flat block on a flat bed (Wagner's problem: unbounded in incompressible theory, limited by c0 here)
   // reach 2.5 x (measured 5.0 m/s, 0.17 c0, 12 ms after contact, between two frames).
   const test::StepLog steps = test::readStepLog(dir + "/run");
-  EXPECT_GE(steps.minDt, 0.99 * 0.25 * kH / (kC0 + 3.0 * kImpact));
+  EXPECT_GE(steps.minDt, 0.99 * cfl * kH / (kC0 + 3.0 * kImpact));
   EXPECT_EQ(steps.limiters.count("viscous"), 0u);
 }
+
+TEST(JetOnSediment, ImpactStaysBounded) { impactStaysBounded("predictor_corrector", 0.25); }
+// One evaluation a step at CFL 0.2, as cases/embankment_breach/choice_one_evaluation.toml uses it; at 0.25
+// a spray particle's fastest step reaches 8.5 m/s (4.1 x the impact) and this test fails.
+TEST(JetOnSediment, ImpactStaysBoundedWithOneEvaluationAStep) { impactStaysBounded("one_evaluation", 0.2); }
 
 }  // namespace
 }  // namespace sedsph
