@@ -43,7 +43,7 @@ class CrossingEvent final : public Effect {
     const ParticleSet& ps = ctx.ps;
     double area = 0.0;  // m^2
     for (std::size_t i = 0; i < ps.size(); ++i)
-      if (ps.isFluid(i) && ps.phase[i] == phase_ && ps.x[i] >= x_ && ps.z[i] >= zMin_) {
+      if (watched(ps, i) && ps.x[i] >= x_) {
         area += ps.m[i] / ps.rho[i];
         if (area >= minArea_) {
           time_ = ctx.t;
@@ -66,13 +66,18 @@ class CrossingEvent final : public Effect {
   }
 
  private:
+  /// A fluid particle of the watched phase above z_min.
+  bool watched(const ParticleSet& ps, std::size_t i) const {
+    return ps.isFluid(i) && ps.phase[i] == phase_ && ps.z[i] >= zMin_;
+  }
+
   /// The band's discharge, sum(u_x m / rho) / (x - from), into a running mean that relaxes over the
   /// averaging time (weight 1 - exp(-dt / T): the same mean for steps of any length).
   void discharge(const StepContext& ctx) {
     const ParticleSet& ps = ctx.ps;
     double flux = 0.0;  // m^3/s per unit width, over the band
     for (std::size_t i = 0; i < ps.size(); ++i)
-      if (ps.isFluid(i) && ps.phase[i] == phase_ && ps.x[i] >= q_.from && ps.x[i] < x_ && ps.z[i] >= zMin_)
+      if (watched(ps, i) && ps.x[i] >= q_.from && ps.x[i] < x_)
         flux += ps.vx[i] * ps.m[i] / ps.rho[i];
     mean_ += (flux / (x_ - q_.from) - mean_) * -std::expm1(-ctx.dt / q_.averaging);
     if (mean_ >= q_.minimum) time_ = ctx.t;
