@@ -30,6 +30,7 @@ endfunction()
 sedsph_test(core_tests unit
   core/kernel_test.cpp
   core/cell_list_test.cpp
+  core/neighbour_blocks_test.cpp
   core/periodic_test.cpp
   core/eos_test.cpp
   core/geometry_test.cpp
@@ -92,7 +93,8 @@ sedsph_test(effects_tests unit
   effects/density_diffusion_test.cpp
   effects/wall_boundary_test.cpp
   effects/tait_eos_test.cpp
-  effects/crossing_event_test.cpp)
+  effects/crossing_event_test.cpp
+  effects/frozen_rows_test.cpp)
 # The fused pair pass against one loop per effect (runs of three scenes).
 sedsph_test(effects_case_tests cases effects/pair_pass_test.cpp)
 sedsph_test(rheology_unit_tests unit

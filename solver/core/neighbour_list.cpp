@@ -35,8 +35,79 @@ void NeighbourList::build(const ParticleSet& ps, double vmax) {
   search_.build(ps, kernel_, nb_, skin_, kernel_.support() + kMaxSkinOverH * kernel_.h(), policy_.periodic);
   ++builds_;
   layout_ = ps.layout;
-  xBuilt_ = ps.x;
-  zBuilt_ = ps.z;
+  xValues_ = ps.x;
+  zValues_ = ps.z;
+  closed_.assign((ps.size() + NeighbourSearch::kRowsPerBlock - 1) / NeighbourSearch::kRowsPerBlock, 0.0);
+}
+
+void NeighbourList::boundBlocks(const ParticleSet& ps) {
+  const std::size_t n = ps.size(), blocks = closed_.size();
+  // A particle outside a block's halo cells is farther than one cell edge, the list radius, from each of
+  // its rows: a pair of them that the list misses has then not closed in at all.
+  halo_.rebuild(ps.x, ps.z, nb_.radius, policy_.periodic);
+  const int nx = halo_.nx(), nz = halo_.nz();
+  cellShift_.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(nz), 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    double& c = cellShift_[static_cast<std::size_t>(halo_.cellOf(i))];
+    c = std::max(c, shift_[i]);
+  }
+  marked_.assign(blocks, 0);
+  const auto nBlocks = static_cast<std::ptrdiff_t>(blocks);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t b = 0; b < nBlocks; ++b) {
+    const std::size_t lo = static_cast<std::size_t>(b) * NeighbourSearch::kRowsPerBlock;
+    const std::size_t hi = std::min(n, lo + NeighbourSearch::kRowsPerBlock);
+    int x0 = nx, x1 = -1, z0 = nz, z1 = -1;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const int cx = halo_.cellX(i), cz = halo_.cellZ(i);
+      x0 = std::min(x0, cx), x1 = std::max(x1, cx), z0 = std::min(z0, cz), z1 = std::max(z1, cz);
+    }
+    // One cell around; across a periodic seam, every column of cells (a bound, not a tight one).
+    if (halo_.periodicX() || x0 - 1 < 0 || x1 + 1 >= nx) x0 = halo_.periodicX() ? 0 : std::max(x0 - 1, 0), x1 = halo_.periodicX() ? nx - 1 : std::min(x1 + 1, nx - 1);
+    else --x0, ++x1;
+    z0 = std::max(z0 - 1, 0), z1 = std::min(z1 + 1, nz - 1);
+    double shift = 0.0;
+    for (int cz = z0; cz <= z1; ++cz)
+      for (int cx = x0; cx <= x1; ++cx) shift = std::max(shift, cellShift_[static_cast<std::size_t>(cx + nx * cz)]);
+    closed_[b] += shift;
+    // Two particles, each moved by at most the bound since the listing, closed in by at most twice it.
+    marked_[b] = 2.0 * (1.0 + kSkinMargin) * closed_[b] > skin_;
+  }
+}
+
+void NeighbourList::keep(const ParticleSet& ps) {
+  const auto n = static_cast<std::ptrdiff_t>(ps.size());
+  moved_.resize(ps.size());
+  shift_.resize(ps.size());
+  bool finite = true;
+#pragma omp parallel for schedule(static) reduction(&& : finite)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const double dx = policy_.periodic.dx(ps.x[i] - xValues_[i]), dz = ps.z[i] - zValues_[i];
+    moved_[i] = ps.x[i] != xValues_[i] || ps.z[i] != zValues_[i] ? NeighbourSearch::kMoved : 0;
+    shift_[i] = std::sqrt(dx * dx + dz * dz);
+    finite = finite && std::isfinite(shift_[i]);
+    xValues_[i] = ps.x[i];
+    zValues_[i] = ps.z[i];
+  }
+  // A position gone non-finite: the values only (as many as can be computed); the watchdog stops the run.
+  if (!finite) return NeighbourSearch::refresh(ps, kernel_, nb_, nullptr);
+  boundBlocks(ps);
+  if (std::find(marked_.begin(), marked_.end(), 1) != marked_.end()) {
+    if (!search_.relist(ps, nb_, marked_)) {  // a block outgrew its region: a new list, with room
+      double v2max = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : v2max)
+      for (std::ptrdiff_t i = 0; i < n; ++i) v2max = std::max(v2max, ps.vx[i] * ps.vx[i] + ps.vz[i] * ps.vz[i]);
+      build(ps, std::sqrt(v2max));
+      return;
+    }
+    ++relists_;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+      if (marked_[static_cast<std::size_t>(i) / NeighbourSearch::kRowsPerBlock]) moved_[i] |= NeighbourSearch::kRelisted;
+    for (std::size_t b = 0; b < marked_.size(); ++b)
+      if (marked_[b]) closed_[b] = 0.0, ++relistedBlocks_;
+  }
+  NeighbourSearch::refresh(ps, kernel_, nb_, moved_.data());
 }
 
 void NeighbourList::forStep(const ParticleSet& ps) {
@@ -45,31 +116,14 @@ void NeighbourList::forStep(const ParticleSet& ps) {
     ++builds_;
     return;
   }
-  const bool same = matches(ps);
-  double v2max = 0.0, d2max = 0.0;
+  if (matches(ps)) return keep(ps);
+  double v2max = 0.0;
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
-#pragma omp parallel for schedule(static) reduction(max : v2max, d2max)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    v2max = std::max(v2max, ps.vx[i] * ps.vx[i] + ps.vz[i] * ps.vz[i]);
-    if (same) {
-      const double dx = policy_.periodic.dx(ps.x[i] - xBuilt_[i]), dz = ps.z[i] - zBuilt_[i];
-      d2max = std::max(d2max, dx * dx + dz * dz);
-    }
-  }
-  const double vmax = std::sqrt(v2max);
-  // Kept while two particles, each displaced by at most d since the build and by stepReach / 2 more
-  // at the corrector's positions, cannot have closed in by more than the skin.
-  if (same && 2.0 * (1.0 + kSkinMargin) * (std::sqrt(d2max) + 0.5 * stepReach(vmax)) <= skin_)
-    NeighbourSearch::refresh(ps, kernel_, nb_);
-  else
-    build(ps, vmax);
+#pragma omp parallel for schedule(static) reduction(max : v2max)
+  for (std::ptrdiff_t i = 0; i < n; ++i) v2max = std::max(v2max, ps.vx[i] * ps.vx[i] + ps.vz[i] * ps.vz[i]);
+  build(ps, std::sqrt(v2max));
 }
 
-void NeighbourList::forMidStep(const ParticleSet& ps) {
-  if (policy_.reuse && matches(ps))
-    NeighbourSearch::refresh(ps, kernel_, nb_);
-  else
-    forStep(ps);
-}
+void NeighbourList::forMidStep(const ParticleSet& ps) { forStep(ps); }
 
 }  // namespace sedsph

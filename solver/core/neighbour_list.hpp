@@ -3,6 +3,11 @@
 // pair can have closed in by more than the skin (its geometry and kernel values refreshed for every
 // evaluation), and rebuilt when one may have, or when the particles were added, removed or reordered. The
 // results do not depend on when it was built (see Neighbours), so reuse is pure speed.
+// Each block of rows is judged on its own: before every evaluation it adds to its bound the largest
+// displacement since the last evaluation among the particles near its rows (its halo: the cells of a grid
+// of edge support + skin that its rows occupy, and their neighbours), and it is relisted when twice that
+// bound could exceed the skin. A few fast particles at an outlet then relist their own blocks, not the
+// whole list. Why the bound holds: docs/method.md, "The neighbour list".
 #include <cstdint>
 #include <vector>
 
@@ -28,6 +33,8 @@ class NeighbourList {
 
   const Neighbours& pairs() const { return nb_; }
   long builds() const { return builds_; }  // list builds so far (the other evaluations refreshed)
+  long relists() const { return relists_; }  // relistings of some blocks between builds
+  long relistedBlocks() const { return relistedBlocks_; }  // blocks relisted by them
   /// The edge of the search grid, which is also the grid to sort the particles by (so that a list built
   /// right after the sort has its rows ascending already), m.
   double gridEdge() const;
@@ -41,12 +48,26 @@ class NeighbourList {
   double stepReach(double vmax) const { return policy_.dtMax * vmax; }
   double skinFor(double vmax) const;
   void build(const ParticleSet& ps, double vmax);
+  /// Keeps the list for the current positions: relists the blocks whose bound has run out (all of them
+  /// if a block outgrew its region), then refreshes the values, recomputing only the pairs with a particle
+  /// that has moved since the last refresh and the relisted rows.
+  void keep(const ParticleSet& ps);
+  /// The largest displacement since the last evaluation in each block's halo, added to its bound; marks
+  /// the blocks whose bound has run out.
+  void boundBlocks(const ParticleSet& ps);
 
   const Kernel& kernel_;
   Policy policy_;
   NeighbourSearch search_;
   Neighbours nb_;
-  std::vector<double> xBuilt_, zBuilt_;  // positions at the last build, m
+  std::vector<double> xValues_, zValues_;  // positions the list's values are of (the last refresh), m
+  std::vector<std::uint8_t> moved_;        // per particle: NeighbourSearch::kMoved, kRelisted bits
+  std::vector<double> shift_;              // per particle: displacement since the last refresh, m
+  std::vector<double> closed_;             // per block: bound on how far a pair has closed in since its listing, m
+  std::vector<std::uint8_t> marked_;       // per block: to relist
+  std::vector<double> cellShift_;          // per halo cell: the largest shift in it, m
+  CellList halo_;                          // grid of the halo bounds
+  long relists_ = 0, relistedBlocks_ = 0;
   std::uint64_t layout_ = 0;             // ParticleSet::layout at the last build
   double skin_ = -1.0;                   // skin of the last build, m (< 0: none)
   long builds_ = 0;

@@ -14,9 +14,6 @@ constexpr std::size_t kFirstGuessPerParticle = 32;
 /// Cells per search radius: cells of half the radius, searched two cells out, test (5/2)^2 = 6.25 r^2
 /// of area per particle instead of 9 r^2 for cells of the radius (the circle is pi r^2). Dimensionless.
 constexpr int kCellsPerRadius = 2;
-/// Rows per block of the build: each block fills its own region of the list, blocks are handed to the
-/// threads dynamically, so the layout of the list does not depend on the thread count.
-constexpr std::size_t kRowsPerBlock = 512;
 }  // namespace
 
 std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, Neighbours& out,
@@ -75,7 +72,7 @@ std::size_t NeighbourSearch::fillBlock(const ParticleSet& ps, Neighbours& out,
 
 namespace {
 template <KernelType T, bool Periodic>
-void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out) {
+void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, const std::uint8_t* moved) {
   const double invH = kernel.invH(), alpha = kernel.alpha(), alphaOverH2 = kernel.alphaOverH2();
   const double* __restrict x = ps.x.data();
   const double* __restrict z = ps.z.data();
@@ -84,33 +81,39 @@ void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out) {
   double* __restrict fs = out.f.data();
   double* __restrict fvs = out.fv.data();
   const double eta2 = constants::kViscousEta2OverH2 * kernel.h() * kernel.h();
+  const auto pairValues = [&](double xi, double zi, std::uint32_t k) {
+    const std::uint32_t j = js[k];
+    const double rx = Periodic ? out.period.dx(xi - x[j]) : xi - x[j], rz = zi - z[j], r2 = rx * rx + rz * rz;
+    double w, f;
+    Kernel::evaluate<T>(std::sqrt(r2), invH, alpha, alphaOverH2, w, f);  // 0 beyond the support
+    ws[k] = w;
+    fs[k] = f;
+    fvs[k] = f / (r2 + eta2);
+  };
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
 #pragma omp parallel for schedule(dynamic, kRowsPerChunk)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const double xi = x[i], zi = z[i];
     const std::uint32_t kBegin = out.begin[i], kEnd = out.end[i];
-#pragma omp simd
-    for (std::uint32_t k = kBegin; k < kEnd; ++k) {
-      const std::uint32_t j = js[k];
-      const double rx = Periodic ? out.period.dx(xi - x[j]) : xi - x[j], rz = zi - z[j], r2 = rx * rx + rz * rz;
-      double w, f;
-      Kernel::evaluate<T>(std::sqrt(r2), invH, alpha, alphaOverH2, w, f);  // 0 beyond the support
-      ws[k] = w;
-      fs[k] = f;
-      fvs[k] = f / (r2 + eta2);
+    if (moved && !moved[i]) {  // a resting row (a wall, a frozen grain): only its pairs with moving particles
+      for (std::uint32_t k = kBegin; k < kEnd; ++k)
+        if (moved[js[k]] & NeighbourSearch::kMoved) pairValues(xi, zi, k);
+      continue;
     }
+#pragma omp simd
+    for (std::uint32_t k = kBegin; k < kEnd; ++k) pairValues(xi, zi, k);
   }
 }
 }  // namespace
 
-void NeighbourSearch::refresh(const ParticleSet& ps, const Kernel& kernel, Neighbours& out) {
+void NeighbourSearch::refresh(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, const std::uint8_t* moved) {
   const bool periodic = out.period.active();
   if (kernel.type() == KernelType::CubicSpline)
-    periodic ? refreshRows<KernelType::CubicSpline, true>(ps, kernel, out)
-             : refreshRows<KernelType::CubicSpline, false>(ps, kernel, out);
+    periodic ? refreshRows<KernelType::CubicSpline, true>(ps, kernel, out, moved)
+             : refreshRows<KernelType::CubicSpline, false>(ps, kernel, out, moved);
   else
-    periodic ? refreshRows<KernelType::WendlandC2, true>(ps, kernel, out)
-             : refreshRows<KernelType::WendlandC2, false>(ps, kernel, out);
+    periodic ? refreshRows<KernelType::WendlandC2, true>(ps, kernel, out, moved)
+             : refreshRows<KernelType::WendlandC2, false>(ps, kernel, out, moved);
 }
 
 double NeighbourSearch::cellEdge(double maxRadius) { return maxRadius / kCellsPerRadius; }
@@ -122,17 +125,20 @@ void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbo
   const std::size_t n = ps.size();
   out.radius = kernel.support() + skin;
   out.period = period;
-  cells_.rebuild(ps.x, ps.z, cellEdge(std::max(out.radius, maxRadius)), period);
+  cellEdge_ = cellEdge(std::max(out.radius, maxRadius));
+  cells_.rebuild(ps.x, ps.z, cellEdge_, period);
   out.begin.resize(n);
   out.end.resize(n);
   const std::size_t blocks = (n + kRowsPerBlock - 1) / kRowsPerBlock;
   if (capacity_.size() != blocks) capacity_.assign(blocks, kRowsPerBlock * kFirstGuessPerParticle);
-  std::vector<std::size_t> found(blocks, 0);
+  std::vector<std::size_t>& found = found_;
+  found.assign(blocks, 0);
 
   // Each block of rows is filled straight into its own region of the output; a block that outgrows
   // its region is rebuilt once with the capacity it needed.
   for (int attempt = 0; attempt < 2; ++attempt) {
-    std::vector<std::size_t> base(blocks + 1, 0);
+    std::vector<std::size_t>& base = base_;
+    base.assign(blocks + 1, 0);
     for (std::size_t b = 0; b < blocks; ++b) base[b + 1] = base[b] + capacity_[b];
     if (out.j.size() < base[blocks]) {
       for (auto* v : {&out.w, &out.f, &out.fv}) v->resize(base[blocks]);
@@ -152,6 +158,23 @@ void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbo
   out.pairs = 0;
   for (std::size_t f : found) out.pairs += f;
   refresh(ps, kernel, out);
+}
+
+bool NeighbourSearch::relist(const ParticleSet& ps, Neighbours& out, const std::vector<std::uint8_t>& marked) {
+  const std::size_t n = ps.size(), blocks = marked.size();
+  if (blocks != found_.size() || base_.size() != blocks + 1) return false;
+  cells_.rebuild(ps.x, ps.z, cellEdge_, out.period);
+  bool overflow = false;
+#pragma omp parallel for schedule(dynamic, 1) reduction(|| : overflow)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    if (!marked[b]) continue;
+    const std::size_t lo = b * kRowsPerBlock, hi = std::min(n, lo + kRowsPerBlock);
+    found_[b] = fillBlock(ps, out, lo, hi, base_[b], base_[b + 1] - base_[b], out.radius);
+    overflow = overflow || found_[b] > base_[b + 1] - base_[b];
+  }
+  out.pairs = 0;
+  for (std::size_t f : found_) out.pairs += f;
+  return !overflow;
 }
 
 }  // namespace sedsph

@@ -41,6 +41,8 @@ struct Neighbours {
 
 class NeighbourSearch {
  public:
+  /// Bits of the per-particle state that refresh() reads.
+  static constexpr std::uint8_t kMoved = 1, kRelisted = 2;
   /// Rebuilds the cell list and the pairs closer than support + skin for the current positions, on
   /// cells sized for a radius of at least `maxRadius` (so that the grid is the same for every skin up
   /// to maxRadius - support: the grid Simulation sorts the particles by).
@@ -52,8 +54,20 @@ class NeighbourSearch {
   /// around a particle must not meet themselves across the seam, m.
   static double minimumPeriod(double maxRadius);
   /// Recomputes r_ij, W and F of the listed pairs for the current positions (same particles, same
-  /// order as the last build). Exact as long as no pair has closed in by more than the skin.
-  static void refresh(const ParticleSet& ps, const Kernel& kernel, Neighbours& out);
+  /// order as the last build). Exact as long as no pair has closed in by more than the skin. With
+  /// `moved` (per particle: bit kMoved, it has moved since the last refresh; bit kRelisted, its row was
+  /// relisted since), a pair of two particles that have not moved keeps its values: they are the same
+  /// function of the same positions, so the same bits.
+  static void refresh(const ParticleSet& ps, const Kernel& kernel, Neighbours& out,
+                      const std::uint8_t* moved = nullptr);
+  /// Relists the rows of the blocks marked (block b: rows [b, b + 1) kRowsPerBlock) for the current
+  /// positions with the last build's radius, each in its own region of the list; the other rows keep their
+  /// pairs. Leaves the values of the relisted rows to the caller's refresh. Returns false, with the list
+  /// unusable until the next build, if a block outgrew its region.
+  bool relist(const ParticleSet& ps, Neighbours& out, const std::vector<std::uint8_t>& marked);
+  /// Rows per block of the list: each block fills its own region, blocks are handed to the threads
+  /// dynamically, so the layout of the list does not depend on the thread count.
+  static constexpr std::size_t kRowsPerBlock = 512;
 
  private:
   /// Lists the neighbours j of particles [lo, hi) from slot `base` on, at most `capacity` of them;
@@ -63,6 +77,9 @@ class NeighbourSearch {
 
   CellList cells_;
   std::vector<std::size_t> capacity_;  // per block of rows, from the previous build
+  std::vector<std::size_t> base_;      // first slot of each block's region at the last build
+  std::vector<std::size_t> found_;     // pairs of each block at its last listing
+  double cellEdge_ = 0.0;              // m, of the last build's grid
 };
 
 }  // namespace sedsph

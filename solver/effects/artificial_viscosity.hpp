@@ -12,6 +12,7 @@
 namespace sedsph {
 
 struct ArtificialViscosityTerm {
+  static constexpr bool kMomentum = true;
   struct Row {
     double sx = 0.0, sz = 0.0, vxi = 0.0, vzi = 0.0, rhoi = 0.0;
   };

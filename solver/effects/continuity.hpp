@@ -8,6 +8,7 @@
 namespace sedsph {
 
 struct ContinuityTerm {
+  static constexpr bool kMomentum = false;
   struct Row {
     double sum = 0.0, vxi = 0.0, vzi = 0.0;
   };

@@ -14,6 +14,7 @@
 namespace sedsph {
 
 struct DensityDiffusionTerm {
+  static constexpr bool kMomentum = false;
   struct Row {
     double sum = 0.0, rhoi = 0.0;
     double hx = 0.0, hz = 0.0;  // rho0 g / c0^2 of i's phase ("fourtakas"; 0 for "molteni"), kg/m^4

@@ -55,6 +55,7 @@ bool sumAsRecipe(const ParticleSet& ps, const Neighbours& nb, const PairTerms& t
 /// Any other set: every term of the list, each asked per pair whether it is present.
 template <class Term>
 struct Optional {
+  static constexpr bool kMomentum = Term::kMomentum;
   const Term* term;
   struct Row {
     typename Term::Row row;

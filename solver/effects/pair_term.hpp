@@ -9,7 +9,10 @@
 //   Row row(i) const                         a fluid particle's row begins
 //   void pair(Row&, const Pair&) const       one listed neighbour
 //   void finish(i, const Row&) const         adds the row's sums to particle i's rates
-// and prepare(StepContext&), which binds it to the current arrays before every pass.
+//   static constexpr bool kMomentum          it adds to the acceleration (not the density rate)
+// and prepare(StepContext&), which binds it to the current arrays before every pass. A frozen grain
+// (rigid::kFrozen) stays where it stands whatever its acceleration (integrate/predictor_corrector.cpp), so
+// its row sums only the density-rate terms; the momentum terms leave its acceleration at zero.
 #include <cstddef>
 #include <cstdint>
 #include <tuple>
@@ -29,6 +32,24 @@ struct Pair {
   double fv;      // f / (|r_ij|^2 + 0.01 h^2), 1/m^6
 };
 
+/// One row of sumPairs: every term, or with DensityOnly the terms that are not momentum terms.
+template <bool DensityOnly, class... Term>
+inline void sumRow(const ParticleSet& ps, const Neighbours& nb, std::size_t row, const Term&... terms) {
+  std::tuple<typename Term::Row...> rows{terms.row(row)...};
+  const double xi = ps.x[row], zi = ps.z[row];
+  const std::uint32_t kEnd = nb.end[row];
+  for (std::uint32_t k = nb.begin[row]; k < kEnd; ++k) {
+    const std::uint32_t j = nb.j[k];
+    const Pair q{j, nb.rx(xi, ps.x[j]), zi - ps.z[j], nb.f[k], nb.fv[k]};
+    std::apply([&](auto&... r) {
+      ([&] { if constexpr (!DensityOnly || !Term::kMomentum) terms.pair(r, q); }(), ...);
+    }, rows);
+  }
+  std::apply([&](const auto&... r) {
+    ([&] { if constexpr (!DensityOnly || !Term::kMomentum) terms.finish(row, r); }(), ...);
+  }, rows);
+}
+
 /// Sums the terms over the pairs of every fluid particle (boundary rows are skipped: walls get no
 /// force), finishing each row in the order the terms are given.
 template <class... Term>
@@ -38,15 +59,10 @@ void sumPairs(const ParticleSet& ps, const Neighbours& nb, const Term&... terms)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto row = static_cast<std::size_t>(i);
     if (ps.isBoundary(row)) continue;
-    std::tuple<typename Term::Row...> rows{terms.row(row)...};
-    const double xi = ps.x[row], zi = ps.z[row];
-    const std::uint32_t kEnd = nb.end[row];
-    for (std::uint32_t k = nb.begin[row]; k < kEnd; ++k) {
-      const std::uint32_t j = nb.j[k];
-      const Pair q{j, nb.rx(xi, ps.x[j]), zi - ps.z[j], nb.f[k], nb.fv[k]};
-      std::apply([&](auto&... r) { (terms.pair(r, q), ...); }, rows);
-    }
-    std::apply([&](const auto&... r) { (terms.finish(row, r), ...); }, rows);
+    if (ps.rigid[row] == rigid::kFrozen)
+      sumRow<true>(ps, nb, row, terms...);
+    else
+      sumRow<false>(ps, nb, row, terms...);
   }
 }
 

@@ -16,6 +16,7 @@
 namespace sedsph {
 
 struct PressureTerm {
+  static constexpr bool kMomentum = true;
   struct Row {
     double sx = 0.0, sz = 0.0, pi = 0.0;
   };

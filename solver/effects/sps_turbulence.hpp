@@ -16,6 +16,7 @@ struct SpsStress {
 };
 
 struct SpsStressTerm {
+  static constexpr bool kMomentum = true;
   struct Row {
     double vx = 0.0, vz = 0.0, sx = 0.0, sz = 0.0;
   };
