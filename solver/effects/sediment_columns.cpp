@@ -87,14 +87,20 @@ void SedimentColumns::sortColumns(const ParticleSet& ps) {
     // the scene has no wall.
     const bool walls = std::any_of(ps.kind.begin(), ps.kind.end(), [](Kind kind) { return kind != Kind::Fluid; });
     double lo = 1e300, hi = -1e300;
-    for (std::size_t i = 0; i < size; ++i)
-      if ((ps.isBoundary(i) || !walls) && std::isfinite(ps.x[i])) lo = std::min(lo, ps.x[i]), hi = std::max(hi, ps.x[i]);
+    const auto n = static_cast<std::ptrdiff_t>(size);
+#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+      if ((ps.isBoundary(static_cast<std::size_t>(i)) || !walls) && std::isfinite(ps.x[i]))
+        lo = std::min(lo, ps.x[i]), hi = std::max(hi, ps.x[i]);
     firstColumn_ = lo <= hi ? static_cast<long>(std::floor(lo / cfg_.dr)) : 0;
     columns_ = lo <= hi ? static_cast<std::size_t>(static_cast<long>(std::floor(hi / cfg_.dr)) - firstColumn_ + 1) : 0;
   }
   column_.resize(size);
+  const auto n = static_cast<std::ptrdiff_t>(size);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) column_[i] = columnOf(ps.x[i], ps.z[i]);
   start_.assign(columns_ + 2, 0);  // counting sort by column; bucket columns_: outside every column
-  for (std::size_t i = 0; i < size; ++i) ++start_[(column_[i] = columnOf(ps.x[i], ps.z[i])) + 1];
+  for (std::size_t i = 0; i < size; ++i) ++start_[column_[i] + 1];
   for (std::size_t c = 0; c <= columns_; ++c) start_[c + 1] += start_[c];
   fill_.assign(start_.begin(), start_.end() - 1);
   byColumn_.resize(size);
@@ -103,12 +109,32 @@ void SedimentColumns::sortColumns(const ParticleSet& ps) {
 }
 
 void SedimentColumns::findSupport(const ParticleSet& ps, const Neighbours& nb) {
-  // Bottom up, so that every grain below one has been decided before it.
-  byHeight_.clear();
+  // Bottom up, so that every grain below one has been decided before it: sorted by (z, id), first into
+  // layers dr thick (a counting sort), then each layer on its own, in parallel (the same order).
+  grains_.clear();
+  double zLow = 1e300;
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (active(ps, i) && column_[i] != columns_) byHeight_.push_back({ps.z[i], ps.id[i], static_cast<std::uint32_t>(i)});
-  std::sort(byHeight_.begin(), byHeight_.end(),
-            [](const Entry& a, const Entry& b) { return a.z != b.z ? a.z < b.z : a.id < b.id; });
+    if (active(ps, i) && column_[i] != columns_) {
+      grains_.push_back({ps.z[i], ps.id[i], static_cast<std::uint32_t>(i)});
+      zLow = std::min(zLow, ps.z[i]);
+    }
+  const auto layerOf = [&](const Entry& e) { return static_cast<std::size_t>((e.z - zLow) / cfg_.dr); };
+  layerStart_.assign(1, 0);
+  for (const Entry& e : grains_) {
+    const std::size_t layer = layerOf(e);
+    if (layer + 2 > layerStart_.size()) layerStart_.resize(layer + 2, 0);
+    ++layerStart_[layer + 1];
+  }
+  for (std::size_t l = 1; l < layerStart_.size(); ++l) layerStart_[l] += layerStart_[l - 1];
+  layerFill_.assign(layerStart_.begin(), layerStart_.end() - 1);
+  byHeight_.resize(grains_.size());
+  for (const Entry& e : grains_) byHeight_[layerFill_[layerOf(e)]++] = e;
+  const auto layers = static_cast<std::ptrdiff_t>(layerStart_.size()) - 1;
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t l = 0; l < layers; ++l)
+    std::sort(byHeight_.begin() + static_cast<std::ptrdiff_t>(layerStart_[l]),
+              byHeight_.begin() + static_cast<std::ptrdiff_t>(layerStart_[l + 1]),
+              [](const Entry& a, const Entry& b) { return a.z != b.z ? a.z < b.z : a.id < b.id; });
   const double contact2 = kContactOverDr * kContactOverDr * cfg_.dr * cfg_.dr;
   for (const Entry& e : byHeight_) {
     const std::uint32_t i = e.i;

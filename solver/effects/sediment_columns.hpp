@@ -65,7 +65,8 @@ class SedimentColumns {
   long firstColumn_ = 0;  // global index of column 0 (x not periodic)
   std::size_t columns_ = 0;
   std::vector<std::size_t> column_, start_, fill_;
-  std::vector<Entry> byColumn_, byHeight_;
+  std::vector<Entry> byColumn_, byHeight_, grains_;
+  std::vector<std::size_t> layerStart_, layerFill_;  // findSupport's counting sort by layers of height
   std::vector<double> surface_;       // per column: top of its skeleton (supported grains, else walls), m
   std::vector<std::uint8_t> state_;   // per column: kNoGround, kGrainTop or kWallTop
 };

@@ -44,10 +44,47 @@ Watchdog::Watchdog(const Simulation& sim) {
   zmax_ += kHeadroomOverHeight * (zmax_ - zmin_) + margin;
 }
 
+bool Watchdog::nonFinite(const ParticleSet& ps, std::size_t i) {
+  return !std::isfinite(ps.x[i] + ps.z[i] + ps.vx[i] + ps.vz[i] + ps.rho[i]);
+}
+
+bool Watchdog::outOfDensity(const Simulation& sim, std::size_t i) {
+  const ParticleSet& ps = sim.particles();
+  const Phase& ph = sim.phases()[ps.phase[i]];
+  return std::abs(ps.rho[i] / ph.rho0 - 1.0) > ph.maxDensityDeviation;
+}
+
+bool Watchdog::outOfDomain(const ParticleSet& ps, std::size_t i) const {
+  return ps.x[i] < xmin_ || ps.x[i] > xmax_ || ps.z[i] < zmin_ || ps.z[i] > zmax_;
+}
+
+bool Watchdog::behindWall(const Simulation& sim, std::size_t w, std::size_t i) const {
+  const ParticleSet& ps = sim.particles();
+  const WallSpec& wall = sim.scene().walls[w];
+  if (wall.box) return false;  // a moving block: its particles repel, there is no "behind"
+  const Box& b = wallBounds_[w];
+  if (ps.x[i] < b.min[0] || ps.x[i] > b.max[0] || ps.z[i] < b.min[1] || ps.z[i] > b.max[1])
+    return false;  // outside the wall's band: cannot be behind it
+  const double dr = sim.scene().dr, reach = wall.layers * dr + sim.kernel().support();
+  const double depth = depthBehindWall(wall, ps.x[i], ps.z[i]);
+  return depth > (wall.layers - 0.5) * dr && depth < reach;
+}
+
 std::optional<WatchdogFailure> Watchdog::check(const Simulation& sim) const {
   const ParticleSet& ps = sim.particles();
-  const Scene& scene = sim.scene();
-  const double dr = scene.dr;
+  const std::size_t walls = sim.scene().walls.size();
+  // Every step passes this: first whether anything is wrong, in parallel; only then the diagnosis, in
+  // index order (the same offenders whatever the thread count).
+  bool any = false;
+  const auto n = static_cast<std::ptrdiff_t>(ps.size());
+#pragma omp parallel for schedule(static) reduction(|| : any)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (ps.isBoundary(i) || any) continue;
+    any = nonFinite(ps, i) || outOfDensity(sim, i) || outOfDomain(ps, i);
+    for (std::size_t w = 0; w < walls && !any; ++w) any = behindWall(sim, w, i);
+  }
+  if (!any) return std::nullopt;
   WatchdogFailure f;
   auto flag = [&](const char* check, std::size_t i) {
     if (f.check.empty()) f.check = check;
@@ -55,34 +92,15 @@ std::optional<WatchdogFailure> Watchdog::check(const Simulation& sim) const {
     ++f.count;
     if (f.particles.size() < kMaxOffenders) f.particles.push_back(i);
   };
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (ps.isBoundary(i)) continue;
-    if (!std::isfinite(ps.x[i] + ps.z[i] + ps.vx[i] + ps.vz[i] + ps.rho[i])) flag("non-finite", i);
-  }
-  if (f.check.empty())
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (ps.isBoundary(i)) continue;
-      const Phase& ph = sim.phases()[ps.phase[i]];
-      if (std::abs(ps.rho[i] / ph.rho0 - 1.0) > ph.maxDensityDeviation) flag("density", i);
-    }
-  if (f.check.empty())
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (ps.isBoundary(i)) continue;
-      if (ps.x[i] < xmin_ || ps.x[i] > xmax_ || ps.z[i] < zmin_ || ps.z[i] > zmax_) flag("domain", i);
-    }
-  if (f.check.empty())
-    for (std::size_t w = 0; w < scene.walls.size(); ++w) {
-      const WallSpec& wall = scene.walls[w];
-      if (wall.box) continue;  // a moving block: its particles repel, there is no "behind"
-      const double reach = wall.layers * dr + sim.kernel().support();
-      const Box& b = wallBounds_[w];
-      for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (ps.isBoundary(i) || ps.x[i] < b.min[0] || ps.x[i] > b.max[0] || ps.z[i] < b.min[1] || ps.z[i] > b.max[1])
-          continue;  // outside the wall's band: cannot be behind it
-        const double depth = depthBehindWall(wall, ps.x[i], ps.z[i]);
-        if (depth > (wall.layers - 0.5) * dr && depth < reach) flag("wall", i);
-      }
-    }
+  auto scan = [&](const char* check, auto&& fails) {  // the first check that fails names the failure
+    if (!f.check.empty() && f.check != check) return;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      if (!ps.isBoundary(i) && fails(i)) flag(check, i);
+  };
+  scan("non-finite", [&](std::size_t i) { return nonFinite(ps, i); });
+  scan("density", [&](std::size_t i) { return outOfDensity(sim, i); });
+  scan("domain", [&](std::size_t i) { return outOfDomain(ps, i); });
+  for (std::size_t w = 0; w < walls; ++w) scan("wall", [&](std::size_t i) { return behindWall(sim, w, i); });
   if (f.check.empty()) return std::nullopt;
   return f;
 }

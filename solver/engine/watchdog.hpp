@@ -28,6 +28,12 @@ class Watchdog {
   static constexpr std::size_t kMaxOffenders = 20;
 
  private:
+  static bool nonFinite(const ParticleSet& ps, std::size_t i);
+  static bool outOfDensity(const Simulation& sim, std::size_t i);
+  bool outOfDomain(const ParticleSet& ps, std::size_t i) const;
+  /// Particle i has reached the last particle layer of wall w (a polyline).
+  bool behindWall(const Simulation& sim, std::size_t w, std::size_t i) const;
+
   double xmin_, xmax_, zmin_, zmax_;  // the domain: walls' bounding box, open above
   std::vector<Box> wallBounds_;       // per wall: where a particle can be behind it
 };
