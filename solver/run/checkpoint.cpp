@@ -14,10 +14,11 @@ namespace sedsph {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'E', 'D', 'S', 'P', 'H', 'C', 'K'};
-/// Format version: 5 holds the values recorded with each frame and the cost spent so far (effect, neighbour
-/// search), and no free-surface array (it is free_surface's field); versions 2 (frames without values,
-/// cost anew) and 4 are still read.
-constexpr std::uint32_t kVersion = 5;
+/// Format version: 6 names the phases in the order of their indices; 5 holds the values recorded with each
+/// frame and the cost spent so far (effect, neighbour search), and no free-surface array (it is
+/// free_surface's field); versions 2 (frames without values, cost anew), 4 and 5 are still read.
+constexpr std::uint32_t kVersion = 6;
+constexpr std::uint32_t kVersionWithoutPhaseNames = 5;
 constexpr std::uint32_t kVersionWithoutSurface = 4;
 constexpr std::uint32_t kVersionWithoutCost = 2;
 constexpr char kEnd[4] = {'E', 'N', 'D', '!'};
@@ -40,6 +41,45 @@ class Out {
  private:
   std::ostream& os_;
 };
+
+std::string phaseNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return "[" + out + "]";
+}
+
+/// Where a restart's scene numbers the phases differently: the scene file's tables decide the order, and a
+/// run directory's scene.toml lists them alphabetically, so the same scene can number them otherwise.
+[[noreturn]] void failPhaseOrder(const std::string& path, const std::string& found, const Scene& scene) {
+  std::vector<std::string> names;
+  for (const auto& p : scene.phases) names.push_back(p.name);
+  throw SceneError(path + ": the run numbered its phases " + found + ", this scene file numbers them " +
+                   phaseNames(names) + " (the order of the [phases.*] tables; a run directory's scene.toml "
+                   "lists them alphabetically): restart with the scene file the run was started with "
+                   "(\"scene\" in its summary.json)");
+}
+
+void checkPhaseOrder(const std::string& path, const std::vector<std::string>& stored, const Scene& scene) {
+  bool same = stored.size() == scene.phases.size();
+  for (std::size_t k = 0; same && k < stored.size(); ++k) same = stored[k] == scene.phases[k].name;
+  if (!same) failPhaseOrder(path, phaseNames(stored), scene);
+}
+
+/// A checkpoint without the phase names: the phases are taken as numbered alike if each phase's fluid
+/// particles have, for the most part, densities within its bound about its own rho0 (two phases swapped
+/// by a scene that numbers them otherwise show up here unless their densities are alike).
+void checkPhaseDensities(const std::string& path, const ParticleSet& ps, const PhaseTable& phases, const Scene& scene) {
+  std::vector<std::size_t> count(phases.size(), 0), off(phases.size(), 0);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!ps.isFluid(i) || ps.phase[i] >= phases.size()) continue;
+    const Phase& ph = phases[ps.phase[i]];
+    ++count[ps.phase[i]];
+    off[ps.phase[i]] += std::abs(ps.rho[i] / ph.rho0 - 1.0) > ph.maxDensityDeviation;
+  }
+  for (std::size_t k = 0; k < phases.size(); ++k)
+    if (2 * off[k] > count[k]) failPhaseOrder(path, "otherwise (most '" + scene.phases[k].name + "' particles " +
+                                                        "have another phase's density)", scene);
+}
 
 class In {
  public:
@@ -101,6 +141,8 @@ void writeCheckpoint(const std::string& path, const Simulation& sim, const RunSt
     os.write(kMagic, sizeof kMagic);
     o.pod(kVersion);
     o.str(sim.scene().root.dump());
+    o.pod<std::uint64_t>(sim.scene().phases.size());
+    for (const auto& phase : sim.scene().phases) o.str(phase.name);
     o.pod(st.time);
     o.pod(st.step);
     o.pod(st.frame);
@@ -169,11 +211,17 @@ RunState readCheckpoint(const std::string& path, Simulation& sim) {
   is.read(magic, sizeof magic);
   if (!is || std::memcmp(magic, kMagic, sizeof kMagic) != 0) in.fail("not a sedsph checkpoint");
   const auto version = in.pod<std::uint32_t>();
-  if (version != kVersion && version != kVersionWithoutSurface && version != kVersionWithoutCost)
+  if (version != kVersion && version != kVersionWithoutPhaseNames && version != kVersionWithoutSurface &&
+      version != kVersionWithoutCost)
     in.fail("written by another version");
   if (in.str() != sim.scene().root.dump())
     throw SceneError(path + ": the scene has changed since this checkpoint was written; restart needs the "
                      "same scene (use --end to run further)");
+  if (version >= kVersion) {
+    std::vector<std::string> names(in.pod<std::uint64_t>());
+    for (auto& name : names) name = in.str();
+    checkPhaseOrder(path, names, sim.scene());
+  }
   RunState st;
   st.time = in.pod<double>();
   st.step = in.pod<long>();
@@ -206,7 +254,8 @@ RunState readCheckpoint(const std::string& path, Simulation& sim) {
   ps.resize(n);
   for (auto* v : {&ps.x, &ps.z, &ps.vx, &ps.vz, &ps.rho, &ps.m, &ps.p, &ps.mu}) in.vec(*v, n);
   for (auto* v : {&ps.phase, &ps.body, &ps.rigid}) in.vec(*v, n);
-  if (version < kVersion) {  // the free-surface flag was a particle array; now free_surface's field
+  if (version < kVersion) checkPhaseDensities(path, ps, sim.phases(), sim.scene());
+  if (version <= kVersionWithoutSurface) {  // the free-surface flag was a particle array; now free_surface's field
     std::vector<std::uint8_t> surface;
     in.vec(surface, n);
   }

@@ -81,5 +81,20 @@ TEST(Restart, SummaryCostCountsEverySession) {
   }
 }
 
+// A run directory's scene.toml lists the phases alphabetically ("peo" before "water"); the wet dam break's
+// scene file lists water first, and the phases are numbered in the file's order. The same scene, numbered
+// otherwise: a restart from it would read every water particle as PEO. It is refused, with the file to use.
+TEST(Restart, ASceneThatNumbersThePhasesOtherwiseIsRefused) {
+  const std::string dir = test::scratchDir("restart_phase_order");
+  const std::string scene = test::variant(dir, "wet.toml", test::source("cases/dam_break_wet/scene.toml"),
+                                          "[resolution]\ndr = 0.01\n[time]\nend = 0.02\noutput_interval = 0.01\n");
+  ASSERT_EQ(test::solve({scene, "--out", dir + "/run", "--threads", "1", "--quiet"}).exitCode, 0);
+  const auto r = test::solve({dir + "/run/scene.toml", "--restart", dir + "/run", "--end", "0.03", "--quiet"});
+  EXPECT_NE(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("numbers them [peo, water]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the run numbered its phases [water, peo]"), std::string::npos) << r.output;
+  EXPECT_EQ(test::solve({scene, "--restart", dir + "/run", "--end", "0.03", "--quiet"}).exitCode, 0);
+}
+
 }  // namespace
 }  // namespace sedsph
