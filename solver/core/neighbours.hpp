@@ -67,7 +67,7 @@ class NeighbourSearch {
   bool relist(const ParticleSet& ps, Neighbours& out, const std::vector<std::uint8_t>& marked);
   /// Rows per block of the list: each block fills its own region, blocks are handed to the threads
   /// dynamically, so the layout of the list does not depend on the thread count.
-  static constexpr std::size_t kRowsPerBlock = 512;
+  static constexpr std::size_t kRowsPerBlock = 64;
 
  private:
   /// Lists the neighbours j of particles [lo, hi) from slot `base` on, at most `capacity` of them;

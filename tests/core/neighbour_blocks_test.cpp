@@ -1,12 +1,11 @@
 // The neighbour list judges each block of rows on its own (core/neighbour_list.hpp): a block is relisted
-// when the displacements near its rows could have closed a pair in by the skin. Here 4,000 particles
-// (8 blocks) take a random walk over 150 evaluations without a sort, those beyond x = 0.78 m (an "outlet",
-// the last two blocks) 30 times as far per evaluation as the others and upstream, into the next block,
-// by about h in all: before every evaluation the kept
-// list must give, row by row, the pairs and the values (W, F, the viscous factor) of a fresh search at the
-// current positions, bit for bit, while relisting only the blocks near the fast particles. A bound that
-// ignored a neighbour block's fast particles, or a refresh that skipped a moved pair, would fail the
-// first; relisting every block would fail the second.
+// when the displacements near its rows could have closed a pair in by the skin. Here 4,000 particles take
+// a random walk over 150 evaluations without a sort, those beyond x = 0.78 m (an "outlet", the last fifth
+// of the rows) 30 times as far per evaluation as the others and upstream, into the next blocks, by about h
+// in all: before every evaluation the kept list must give, row by row, the pairs and the values (W, F,
+// the viscous factor) of a fresh search at the current positions, bit for bit, while relisting only the
+// blocks near the fast particles. A bound that ignored a neighbour block's fast particles, or a refresh
+// that skipped a moved pair, would fail the first; relisting every block would fail the second.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -75,8 +74,9 @@ TEST(NeighbourBlocks, KeptListEqualsAFreshSearchAndRelistsOnlyWhereParticlesRun)
   EXPECT_EQ(list.builds(), 1);         // no block outgrew its region
   // The fast particles close pairs in by the skin (0.1 h) in about 8 evaluations, the slow ones in 250.
   EXPECT_GE(list.relists(), 10);
-  // Each time, the two outlet blocks and their neighbour, not all eight.
-  EXPECT_LT(list.relistedBlocks(), 4 * list.relists());
+  // Each time, the outlet's blocks (a fifth of the rows) and their neighbours, not every block.
+  const long blocks = static_cast<long>((ps.size() + NeighbourSearch::kRowsPerBlock - 1) / NeighbourSearch::kRowsPerBlock);
+  EXPECT_LT(2 * list.relistedBlocks(), blocks * list.relists()) << list.relistedBlocks() << " of " << blocks << " blocks";
 }
 
 }  // namespace
