@@ -4,10 +4,10 @@
 // evaluation), and rebuilt when one may have, or when the particles were added, removed or reordered. The
 // results do not depend on when it was built (see Neighbours), so reuse is pure speed.
 // Each block of rows is judged on its own: before every evaluation it adds to its bound the largest
-// displacement since the last evaluation among the particles near its rows (its halo: the cells of a grid
-// of edge support + skin that its rows occupy, and their neighbours), and it is relisted when twice that
-// bound could exceed the skin. A few fast particles at an outlet then relist their own blocks, not the
-// whole list. Why the bound holds: docs/method.md, "The neighbour list".
+// displacement since the last evaluation among the particles near its rows (its halo: on a grid of edge
+// support + skin, the box of cells around its rows, one cell wider on every side), and it is relisted when
+// twice that bound could exceed the skin. A few fast particles at an outlet then relist their own blocks,
+// not the whole list. Why the bound holds: docs/method.md, "The neighbour list".
 #include <cstdint>
 #include <vector>
 
