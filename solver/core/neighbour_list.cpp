@@ -62,9 +62,11 @@ void NeighbourList::boundBlocks(const ParticleSet& ps) {
       const int cx = halo_.cellX(i), cz = halo_.cellZ(i);
       x0 = std::min(x0, cx), x1 = std::max(x1, cx), z0 = std::min(z0, cz), z1 = std::max(z1, cz);
     }
-    // One cell around; across a periodic seam, every column of cells (a bound, not a tight one).
-    if (halo_.periodicX() || x0 - 1 < 0 || x1 + 1 >= nx) x0 = halo_.periodicX() ? 0 : std::max(x0 - 1, 0), x1 = halo_.periodicX() ? nx - 1 : std::min(x1 + 1, nx - 1);
-    else --x0, ++x1;
+    // One cell around; with a periodic x, every column of cells (across the seam: a bound, not a tight one).
+    if (halo_.periodicX())
+      x0 = 0, x1 = nx - 1;
+    else
+      x0 = std::max(x0 - 1, 0), x1 = std::min(x1 + 1, nx - 1);
     z0 = std::max(z0 - 1, 0), z1 = std::min(z1 + 1, nz - 1);
     double shift = 0.0;
     for (int cz = z0; cz <= z1; ++cz)

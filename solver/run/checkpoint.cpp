@@ -22,6 +22,8 @@ constexpr std::uint32_t kVersionWithoutPhaseNames = 5;
 constexpr std::uint32_t kVersionWithoutSurface = 4;
 constexpr std::uint32_t kVersionWithoutCost = 2;
 constexpr char kEnd[4] = {'E', 'N', 'D', '!'};
+/// Phases a checkpoint can name: a particle's phase is one byte.
+constexpr std::uint64_t kMaxPhases = 256;
 
 class Out {
  public:
@@ -218,7 +220,9 @@ RunState readCheckpoint(const std::string& path, Simulation& sim) {
     throw SceneError(path + ": the scene has changed since this checkpoint was written; restart needs the "
                      "same scene (use --end to run further)");
   if (version >= kVersion) {
-    std::vector<std::string> names(in.pod<std::uint64_t>());
+    const auto count = in.pod<std::uint64_t>();
+    if (count > kMaxPhases) in.fail(std::to_string(count) + " phases");
+    std::vector<std::string> names(count);
     for (auto& name : names) name = in.str();
     checkPhaseOrder(path, names, sim.scene());
   }
