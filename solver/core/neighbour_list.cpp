@@ -112,7 +112,7 @@ void NeighbourList::keep(const ParticleSet& ps) {
   NeighbourSearch::refresh(ps, kernel_, nb_, moved_.data());
 }
 
-void NeighbourList::forStep(const ParticleSet& ps) {
+void NeighbourList::update(const ParticleSet& ps) {
   if (!policy_.reuse) {
     search_.build(ps, kernel_, nb_, 0.0, 0.0, policy_.periodic);
     ++builds_;
@@ -125,7 +125,5 @@ void NeighbourList::forStep(const ParticleSet& ps) {
   for (std::ptrdiff_t i = 0; i < n; ++i) v2max = std::max(v2max, ps.vx[i] * ps.vx[i] + ps.vz[i] * ps.vz[i]);
   build(ps, std::sqrt(v2max));
 }
-
-void NeighbourList::forMidStep(const ParticleSet& ps) { forStep(ps); }
 
 }  // namespace sedsph

@@ -25,11 +25,10 @@ class NeighbourList {
   };
   NeighbourList(const Kernel& kernel, Policy policy) : kernel_(kernel), policy_(policy) {}
 
-  /// For a step's first evaluation: keeps the list (refreshed) if its skin still covers the step, else
-  /// rebuilds it.
-  void forStep(const ParticleSet& ps);
-  /// For the corrector's evaluation: only refreshes, unless the particles have changed since the build.
-  void forMidStep(const ParticleSet& ps);
+  /// Before every force evaluation: keeps the list for the current positions (relisting the blocks whose
+  /// bound has run out, refreshing the values), or builds it anew when the particles were added, removed
+  /// or reordered since.
+  void update(const ParticleSet& ps);
 
   const Neighbours& pairs() const { return nb_; }
   long builds() const { return builds_; }  // list builds so far (the other evaluations refreshed)

@@ -20,6 +20,8 @@ struct Phase {
 
   double pressure(double rho) const { return B * (std::pow(rho / rho0, gamma) - 1.0); }
   double density(double p) const { return rho0 * std::pow(p / B + 1.0, 1.0 / gamma); }
+  /// A density outside the phase's bound |rho / rho0 - 1| <= maxDensityDeviation (the watchdog's).
+  bool outOfBound(double rho) const { return std::abs(rho / rho0 - 1.0) > maxDensityDeviation; }
 };
 using PhaseTable = std::vector<Phase>;
 

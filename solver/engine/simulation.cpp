@@ -134,16 +134,13 @@ void Simulation::runStage(Stage stage, StepContext& ctx, bool checkEach, std::st
   }
 }
 
-std::string Simulation::evaluate(double t, double dt, bool checkEach, Neighbourhood neighbourhood) {
+std::string Simulation::evaluate(double t, double dt, bool checkEach) {
   std::string culprit;
   gradient_.invalidate();
   StepContext ctx{ps_, list_.pairs(), kernel_, phases_, run_, t, dt, &gradient_};
   runStage(Stage::Kinematics, ctx, checkEach, culprit);
   const auto t0 = Clock::now();
-  if (neighbourhood == Neighbourhood::kMidStep)
-    list_.forMidStep(ps_);
-  else
-    list_.forStep(ps_);
+  list_.update(ps_);
   neighbourSeconds_ += since(t0);
   const auto n = static_cast<std::ptrdiff_t>(ps_.size());
 #pragma omp parallel for schedule(static)

@@ -28,12 +28,9 @@ class Simulation {
   /// Rates (ax, az, drho) for the current positions at time t: kinematics, neighbour search,
   /// closures, boundary, forces. With `checkEach`, returns the name of the first effect after
   /// which some particle holds a non-finite value (the watchdog's diagnosis), else "".
-  /// At kStepStart the neighbour list of an earlier step is kept (its geometry refreshed) while its skin
-  /// still covers the whole step, else it is rebuilt; the corrector's evaluation (kMidStep) only
-  /// refreshes. The results do not depend on when the list was built (see Neighbours).
-  enum class Neighbourhood { kStepStart, kMidStep };
-  std::string evaluate(double t, double dt, bool checkEach = false,
-                       Neighbourhood neighbourhood = Neighbourhood::kStepStart);
+  /// The neighbour list of an earlier evaluation is kept where its skin still covers the motion (see
+  /// NeighbourList); the results do not depend on when it was built (see Neighbours).
+  std::string evaluate(double t, double dt, bool checkEach = false);
   /// Runs the post-step effects (inflow, outflow, events) after a completed step.
   void postStep(double t, double dt);
   /// The stable step for the state last evaluated: min over the acoustic CFL limit, the force

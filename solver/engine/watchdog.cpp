@@ -50,8 +50,7 @@ bool Watchdog::nonFinite(const ParticleSet& ps, std::size_t i) {
 
 bool Watchdog::outOfDensity(const Simulation& sim, std::size_t i) {
   const ParticleSet& ps = sim.particles();
-  const Phase& ph = sim.phases()[ps.phase[i]];
-  return std::abs(ps.rho[i] / ph.rho0 - 1.0) > ph.maxDensityDeviation;
+  return sim.phases()[ps.phase[i]].outOfBound(ps.rho[i]);
 }
 
 bool Watchdog::outOfDomain(const ParticleSet& ps, std::size_t i) const {

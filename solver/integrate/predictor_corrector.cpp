@@ -63,9 +63,7 @@ TimeStepLimit PredictorCorrector::step(Simulation& sim, double t, double maxDt, 
     ps.vz[i] += half * ps.az[i];
   }
 
-  // With one evaluation a step it is also the step's check of the neighbour list (kept or rebuilt).
-  sim.evaluate(t + half, dt, false,
-               oneEvaluation ? Simulation::Neighbourhood::kStepStart : Simulation::Neighbourhood::kMidStep);
+  sim.evaluate(t + half, dt);
   haveRates_ = true;
 
 #pragma omp parallel for schedule(static)

@@ -74,9 +74,8 @@ void checkPhaseDensities(const std::string& path, const ParticleSet& ps, const P
   std::vector<std::size_t> count(phases.size(), 0), off(phases.size(), 0);
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (!ps.isFluid(i) || ps.phase[i] >= phases.size()) continue;
-    const Phase& ph = phases[ps.phase[i]];
     ++count[ps.phase[i]];
-    off[ps.phase[i]] += std::abs(ps.rho[i] / ph.rho0 - 1.0) > ph.maxDensityDeviation;
+    off[ps.phase[i]] += phases[ps.phase[i]].outOfBound(ps.rho[i]);
   }
   for (std::size_t k = 0; k < phases.size(); ++k)
     if (2 * off[k] > count[k]) failPhaseOrder(path, "otherwise (most '" + scene.phases[k].name + "' particles " +

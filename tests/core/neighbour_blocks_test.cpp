@@ -51,7 +51,7 @@ TEST(NeighbourBlocks, KeptListEqualsAFreshSearchAndRelistsOnlyWhereParticlesRun)
   }
 
   NeighbourList list(kernel, {.dtMax = kDt, .sortInterval = 1000, .reuse = true, .periodic = {}});
-  list.forStep(ps);
+  list.update(ps);
   ASSERT_EQ(list.builds(), 1);
   std::size_t compared = 0;
   for (int evaluation = 0; evaluation < 150; ++evaluation) {
@@ -60,7 +60,7 @@ TEST(NeighbourBlocks, KeptListEqualsAFreshSearchAndRelistsOnlyWhereParticlesRun)
       ps.x[i] = std::clamp(ps.x[i] + step[i] * std::cos(angle), 0.0, 1.0);
       ps.z[i] = std::clamp(ps.z[i] + step[i] * std::sin(angle), 0.0, 0.4);
     }
-    evaluation % 2 == 0 ? list.forMidStep(ps) : list.forStep(ps);
+    list.update(ps);
     Neighbours fresh;
     NeighbourSearch search;
     search.build(ps, kernel, fresh);
