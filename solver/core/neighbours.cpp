@@ -79,8 +79,6 @@ void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, c
   const std::uint32_t* __restrict js = out.j.data();
   double* __restrict ws = out.w.data();
   double* __restrict fs = out.f.data();
-  double* __restrict fvs = out.fv.data();
-  const double eta2 = constants::kViscousEta2OverH2 * kernel.h() * kernel.h();
   const auto pairValues = [&](double xi, double zi, std::uint32_t k) {
     const std::uint32_t j = js[k];
     const double rx = Periodic ? out.period.dx(xi - x[j]) : xi - x[j], rz = zi - z[j], r2 = rx * rx + rz * rz;
@@ -88,7 +86,6 @@ void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, c
     Kernel::evaluate<T>(std::sqrt(r2), invH, alpha, alphaOverH2, w, f);  // 0 beyond the support
     ws[k] = w;
     fs[k] = f;
-    fvs[k] = f / (r2 + eta2);
   };
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
 #pragma omp parallel for schedule(dynamic, kRowsPerChunk)
@@ -125,6 +122,7 @@ void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbo
   const std::size_t n = ps.size();
   out.radius = kernel.support() + skin;
   out.period = period;
+  out.eta2 = constants::kViscousEta2OverH2 * kernel.h() * kernel.h();
   cellEdge_ = cellEdge(std::max(out.radius, maxRadius));
   cells_.rebuild(ps.x, ps.z, cellEdge_, period);
   out.begin.resize(n);
@@ -141,7 +139,7 @@ void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbo
     base.assign(blocks + 1, 0);
     for (std::size_t b = 0; b < blocks; ++b) base[b + 1] = base[b] + capacity_[b];
     if (out.j.size() < base[blocks]) {
-      for (auto* v : {&out.w, &out.f, &out.fv}) v->resize(base[blocks]);
+      for (auto* v : {&out.w, &out.f}) v->resize(base[blocks]);
       out.j.resize(base[blocks]);
     }
     bool overflow = false;

@@ -30,13 +30,17 @@ struct Neighbours {
   std::vector<std::uint32_t> j;
   std::vector<double> w;                  // W(|r_ij|), 1/m^2
   std::vector<double> f;                  // (dW/dr)/r so that grad_i W_ij = f * r_ij, 1/m^4
-  std::vector<double> fv;                 // f / (|r_ij|^2 + 0.01 h^2), the viscous terms' factor (eq 7), 1/m^6
   std::size_t pairs = 0;                  // number of listed pairs
   double radius = 0.0;                    // m, list radius at the last build
   Periodicity period;                     // a periodic x: r_ij is the separation of the nearest images
+  double eta2 = 0.0;                      // m^2, 0.01 h^2: the viscous terms' regularisation (eq 7)
 
   /// x_i - x_j of the nearest images (the plain difference when x is not periodic), m.
   double rx(double xi, double xj) const { return period.dx(xi - xj); }
+  /// The viscous terms' factor F / (|r_ij|^2 + eta^2) of a pair, 1/m^6. Computed where it is used rather
+  /// than stored: at the paper's finest dr the pairs outgrow the caches, and a stored factor costs 8 bytes
+  /// written and read again per pair and evaluation (docs/method.md, "The neighbour list").
+  double viscousFactor(double f, double r2) const { return f / (r2 + eta2); }
 };
 
 class NeighbourSearch {

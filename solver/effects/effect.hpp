@@ -23,9 +23,11 @@ namespace sedsph {
 /// viscosity: they need p and the velocity gradient with the walls' no-slip) -> Force (accelerations,
 /// density rate). PostStep effects run once after each full step (inflow, outflow, events).
 /// Every effect but PostStep ones must be a pure function of the state and t: the integrator may reuse
-/// an evaluation (restart equality depends on it). Diagnostic effects never run in a step: they only
+/// an evaluation (restart equality depends on it). Output effects compute fields that only the frames
+/// show and no effect reads (the free-surface flag): they run for the state a frame records
+/// (Simulation::evaluateOutput), not in every evaluation. Diagnostic effects never run in a step: they only
 /// measure the state of each frame (frameValues).
-enum class Stage { Kinematics, Closure, Boundary, Rheology, Force, PostStep, Diagnostic };
+enum class Stage { Kinematics, Closure, Boundary, Rheology, Force, PostStep, Output, Diagnostic };
 
 /// Everything an effect may read or write during one evaluation.
 struct StepContext {

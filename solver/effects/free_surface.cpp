@@ -2,7 +2,8 @@
 // rho*_i = m_i sum_j W_ij (Hu & Adams volume; docs/sources.md#free-surface): with m_i = rho0_i dr^2 the test reads
 // dr^2 sum_j W_ij < beta. Mass-weighted summation would flag a sediment particle half surrounded by water
 // (rho*/rho0 ~ 0.69); counting neighbours by number does not. Wall and dummy particles count as full
-// support, so a particle resting on a wall is not flagged.
+// support, so a particle resting on a wall is not flagged. No effect reads the flag: it is an Output effect,
+// computed for the states the frames record.
 #include "effects/registry.hpp"
 
 namespace sedsph {
@@ -13,7 +14,7 @@ class FreeSurface final : public Effect {
  public:
   explicit FreeSurface(double beta) : beta_(beta) {}
   std::string_view name() const override { return "free_surface"; }
-  Stage stage() const override { return Stage::Closure; }
+  Stage stage() const override { return Stage::Output; }
   void declareFields(FieldRegistry& f) override { f.add("free_surface", "-", FieldType::Flag); }
 
   void apply(StepContext& ctx) override {

@@ -40,7 +40,8 @@ inline void sumRow(const ParticleSet& ps, const Neighbours& nb, std::size_t row,
   const std::uint32_t kEnd = nb.end[row];
   for (std::uint32_t k = nb.begin[row]; k < kEnd; ++k) {
     const std::uint32_t j = nb.j[k];
-    const Pair q{j, nb.rx(xi, ps.x[j]), zi - ps.z[j], nb.f[k], nb.fv[k]};
+    const double rx = nb.rx(xi, ps.x[j]), rz = zi - ps.z[j], f = nb.f[k];
+    const Pair q{j, rx, rz, f, nb.viscousFactor(f, rx * rx + rz * rz)};
     std::apply([&](auto&... r) {
       ([&] { if constexpr (!DensityOnly || !Term::kMomentum) terms.pair(r, q); }(), ...);
     }, rows);

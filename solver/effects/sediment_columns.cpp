@@ -25,8 +25,8 @@ constexpr double kColumnGapOverDr = 2.0;
 /// column heights, each known to +-dr/2, scatters by about 2 deg; over 5 it would scatter by 5 deg, enough to
 /// release grains of a 1:2 slope (26.6 deg) as steeper than 31 deg.
 constexpr long kMinSlopeHalfWindow = 4;
-/// States of a column's skeleton surface.
-constexpr std::uint8_t kNoGround = 0, kGrainTop = 1, kWallTop = 2;
+/// Columns handed to a thread at a time in the per-column scan.
+constexpr int kColumnsPerChunk = 8;
 }  // namespace
 
 long SedimentColumns::wrapColumn(long c) const {
@@ -55,7 +55,8 @@ void SedimentColumns::update(const ParticleSet& ps, const Neighbours& nb, const 
   surface_.assign(columns_, 0.0);
   state_.assign(columns_, kNoGround);
   const auto nc = static_cast<std::ptrdiff_t>(columns_);
-#pragma omp parallel for schedule(static)
+  // Dynamic: the columns through the embankment hold many grains, those of the channel beyond it few.
+#pragma omp parallel for schedule(dynamic, kColumnsPerChunk)
   for (std::ptrdiff_t c = 0; c < nc; ++c) scanColumn(ps, phases, static_cast<std::size_t>(c));
   // A column that disorder left without a grain on top, between two higher ones, takes the lower of them.
   std::vector<double> filled = surface_;
@@ -66,9 +67,13 @@ void SedimentColumns::update(const ParticleSet& ps, const Neighbours& nb, const 
       filled[c] = std::max(surface_[c], std::min(surface_[l], surface_[r]));
   }
   surface_.swap(filled);
+  findReach();
   const double rhoW = cfg_.water < 0 ? 0.0 : phases[static_cast<std::size_t>(cfg_.water)].rho0;
   const auto sn = static_cast<std::ptrdiff_t>(size);
-#pragma omp parallel for schedule(static)
+  // Dynamic: a grain's slope window grows with its depth, and the particles are stored by rows of cells
+  // upwards, so the deep grains all lie in the first part of the range (halves by index: 4.3 % of a
+  // dr = 0.0025 m breach's samples on one thread, 1.0 % on the other).
+#pragma omp parallel for schedule(dynamic, kRowsPerChunk)
   for (std::ptrdiff_t i = 0; i < sn; ++i) {
     if (!supported[i]) continue;
     const double depth = std::max(surface_[column_[i]] - ps.z[i], 0.0);
@@ -182,23 +187,46 @@ void SedimentColumns::scanColumn(const ParticleSet& ps, const PhaseTable& phases
   }
 }
 
-double SedimentColumns::slope(std::size_t column, double depth) const {
+long SedimentColumns::halfWindow(double depth) const {
   const long half = std::max(kMinSlopeHalfWindow, static_cast<long>(std::ceil(depth / cfg_.dr)));
-  const long nc = static_cast<long>(columns_), reachMax = cfg_.periodic.active() ? std::min(half, nc / 2) : half;
-  const double own = surface_[column];
-  long reach[2] = {0, 0};  // columns within the window to the left and to the right
-  for (int side = 0; side < 2; ++side)
-    for (long offset = 1; offset <= reachMax; ++offset) {
-      const long c = wrapColumn(static_cast<long>(column) + (side == 0 ? -offset : offset));
-      if (c < 0 || c >= nc || state_[c] == kNoGround || (state_[c] == kWallTop && surface_[c] > own)) break;
-      reach[side] = offset;
-    }
-  if (reach[0] + reach[1] == 0) return 0.0;
-  // Least squares through the column heights of the window (x in columns from the grain's own).
-  double sx = 0.0, sz = 0.0, sxx = 0.0, sxz = 0.0, n = 0.0;
-  for (long offset = -reach[0]; offset <= reach[1]; ++offset) {
+  return cfg_.periodic.active() ? std::min(half, static_cast<long>(columns_) / 2) : half;
+}
+
+void SedimentColumns::findReach() {
+  // Per column, the columns a window may take in on each side before the first that ends it (no ground, or
+  // a wall higher than the column's surface), walked once per column up to the widest window one of its
+  // grains asks for, instead of once per grain.
+  for (auto& r : reach_) r.assign(columns_, 0);
+  const long nc = static_cast<long>(columns_);
+#pragma omp parallel for schedule(dynamic, kColumnsPerChunk)
+  for (long column = 0; column < nc; ++column) {
+    long widest = 0;
+    for (std::size_t e = start_[column]; e < start_[column + 1]; ++e)
+      if (const std::uint32_t i = byColumn_[e].i; supported[i])
+        widest = std::max(widest, halfWindow(std::max(surface_[column] - byColumn_[e].z, 0.0)));
+    const double own = surface_[column];
+    for (int side = 0; side < 2; ++side)
+      for (long offset = 1; offset <= widest; ++offset) {
+        const long c = wrapColumn(column + (side == 0 ? -offset : offset));
+        if (c < 0 || c >= nc || state_[c] == kNoGround || (state_[c] == kWallTop && surface_[c] > own)) break;
+        reach_[side][column] = offset;
+      }
+  }
+}
+
+double SedimentColumns::slope(std::size_t column, double depth) const {
+  const long reachMax = halfWindow(depth);
+  const long left = std::min(reachMax, reach_[0][column]), right = std::min(reachMax, reach_[1][column]);
+  if (left + right == 0) return 0.0;
+  // Least squares through the column heights of the window (x in columns from the grain's own). The sums of
+  // x, x^2 and the count are integers, exact in any order; the heights are summed from the left as always.
+  const double l = static_cast<double>(left), r = static_cast<double>(right);
+  const double n = l + r + 1.0, sx = 0.5 * (r * (r + 1.0) - l * (l + 1.0));
+  const double sxx = (r * (r + 1.0) * (2.0 * r + 1.0) + l * (l + 1.0) * (2.0 * l + 1.0)) / 6.0;
+  double sz = 0.0, sxz = 0.0;
+  for (long offset = -left; offset <= right; ++offset) {
     const double x = static_cast<double>(offset), z = surface_[wrapColumn(static_cast<long>(column) + offset)];
-    sx += x, sz += z, sxx += x * x, sxz += x * z, n += 1.0;
+    sz += z, sxz += x * z;
   }
   return std::abs((n * sxz - sx * sz) / (n * sxx - sx * sx)) / cfg_.dr;
 }

@@ -45,6 +45,15 @@ class SedimentColumns {
   std::vector<double> pw, sigmaV, tanSlope;  // Pa, Pa, -
   std::vector<std::uint8_t> supported;
 
+  /// States of a column's skeleton surface.
+  static constexpr std::uint8_t kNoGround = 0, kGrainTop = 1, kWallTop = 2;
+  /// As of the last update(), for tests: each particle's column (columnCount() for none), and per column
+  /// the surface (m) and its state.
+  const std::vector<std::size_t>& particleColumns() const { return column_; }
+  std::size_t columnCount() const { return columns_; }
+  const std::vector<double>& surfaces() const { return surface_; }
+  const std::vector<std::uint8_t>& states() const { return state_; }
+
  private:
   struct Entry {
     double z;
@@ -56,6 +65,9 @@ class SedimentColumns {
   void sortColumns(const ParticleSet& ps);
   void findSupport(const ParticleSet& ps, const Neighbours& nb);
   void scanColumn(const ParticleSet& ps, const PhaseTable& phases, std::size_t column);
+  /// Half-width of the slope window of a grain this deep, in columns (before the walls and gaps end it).
+  long halfWindow(double depth) const;
+  void findReach();
   double slope(std::size_t column, double depth) const;
   /// The column of a position, or columns_ for one outside every column (or not finite).
   std::size_t columnOf(double x, double z) const;
@@ -69,6 +81,7 @@ class SedimentColumns {
   std::vector<std::size_t> layerStart_, layerFill_;  // findSupport's counting sort by layers of height
   std::vector<double> surface_;       // per column: top of its skeleton (supported grains, else walls), m
   std::vector<std::uint8_t> state_;   // per column: kNoGround, kGrainTop or kWallTop
+  std::vector<long> reach_[2];        // per column: columns a slope window may take in to the left, right
 };
 
 }  // namespace sedsph

@@ -155,6 +155,12 @@ std::string Simulation::evaluate(double t, double dt, bool checkEach) {
   return culprit;
 }
 
+void Simulation::evaluateOutput(double t) {
+  std::string unused;
+  StepContext ctx{ps_, list_.pairs(), kernel_, phases_, run_, t, 0.0, &gradient_};
+  runStage(Stage::Output, ctx, false, unused);
+}
+
 void Simulation::postStep(double t, double dt) {
   std::string unused;
   StepContext ctx{ps_, list_.pairs(), kernel_, phases_, run_, t, dt, &gradient_};

@@ -31,6 +31,8 @@ class Simulation {
   /// The neighbour list of an earlier evaluation is kept where its skin still covers the motion (see
   /// NeighbourList); the results do not depend on when it was built (see Neighbours).
   std::string evaluate(double t, double dt, bool checkEach = false);
+  /// Runs the Output effects (fields only the frames show) for the state last evaluated: before a frame.
+  void evaluateOutput(double t);
   /// Runs the post-step effects (inflow, outflow, events) after a completed step.
   void postStep(double t, double dt);
   /// The stable step for the state last evaluated: min over the acoustic CFL limit, the force

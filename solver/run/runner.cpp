@@ -206,7 +206,9 @@ class Runner {
     log_.line("active effects: " + active);
   }
 
+  /// Writes a frame of the state last evaluated, after the Output effects (fields only frames show).
   void writeOutput() {
+    sim_.evaluateOutput(st_.time);
     const Scene& s = sim_.scene();
     FrameInfo info{st_.time, s.dr, s.h(), s.caseName, &sim_.phases(), s.output.fields, s.output.float64,
                    s.output.compressionLevel};
@@ -294,6 +296,7 @@ class Runner {
     subset.erase(std::unique(subset.begin(), subset.end()), subset.end());
     const Scene& s = sim_.scene();
     FrameInfo info{st_.time, s.dr, s.h(), s.caseName, &sim_.phases(), sim_.outputFieldNames(), true, 1};
+    sim_.evaluateOutput(st_.time);
     if (!subset.empty()) writeVtu(dir_ + "/failure/offenders.vtu", ps, info, subset);
     const bool replayed = pc_.restoreStart(ps);
     const std::string culprit = replayed ? sim_.evaluate(tStart, dt, true) : "";

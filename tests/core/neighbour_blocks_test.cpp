@@ -20,7 +20,7 @@ namespace {
 /// One listed pair with its values.
 struct Entry {
   std::uint32_t j;
-  double w, f, fv;
+  double w, f;
   bool operator==(const Entry&) const = default;
 };
 
@@ -28,7 +28,7 @@ struct Entry {
 std::vector<Entry> row(const Neighbours& nb, std::size_t i) {
   std::vector<Entry> out;
   for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k)
-    if (nb.w[k] != 0.0 || nb.f[k] != 0.0) out.push_back({nb.j[k], nb.w[k], nb.f[k], nb.fv[k]});
+    if (nb.w[k] != 0.0 || nb.f[k] != 0.0) out.push_back({nb.j[k], nb.w[k], nb.f[k]});
   return out;
 }
 

@@ -1,10 +1,13 @@
 // The bingham_sediment closure on prescribed states (a Simulation built from a scene string, velocities and
 // pressures set by hand, one evaluation): regularisation, the switch and eq 11, the analytic Poiseuille
-// field, the effective stress with its pore pressure, and the scene errors.
+// field, the effective stress with its pore pressure, the slope windows of the grain skeleton, and the scene
+// errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "effects/sediment_columns.hpp"
 #include "engine/simulation.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -296,6 +299,78 @@ TEST(BinghamClosure, AStateAtRestFailsWhereItsSlopeExceedsTheCriterion) {
       EXPECT_EQ(yielded, flank) << slope << " deg";
     }
   }
+}
+
+// The grain skeleton's slope windows (effects/sediment_columns.hpp) are walked once per column, up to the
+// widest window one of its grains asks for, instead of once per grain: each grain's slope must be the one
+// the walk from its own column gives, over the column surfaces the skeleton reports. The wedge against the
+// tank's left wall, whose wall stands above the sand and ends the windows there, on a floor that carries
+// the windows of the deep grains past the toe until their half-width, max(4, ceil(depth / dr)), ends them.
+constexpr double kWedgeDr = 0.005;  // m, the wedge's dr
+/// The smallest half-width of a window, in columns (sediment_columns.hpp: max(4 dr, depth)).
+constexpr long kMinHalf = 4;
+
+enum class End { None, Wall, HalfWidth };
+
+/// The straightforward slope of one grain: walk out from its column on each side, then least squares.
+double walkedSlope(const SedimentColumns& sc, std::size_t column, double depth, End ends[2]) {
+  const std::vector<double>& surface = sc.surfaces();
+  const std::vector<std::uint8_t>& state = sc.states();
+  const long nc = static_cast<long>(sc.columnCount());
+  const long half = std::max(kMinHalf, static_cast<long>(std::ceil(depth / kWedgeDr)));
+  long reach[2] = {0, 0};
+  for (int side = 0; side < 2; ++side) {
+    ends[side] = End::HalfWidth;
+    for (long offset = 1; offset <= half; ++offset) {
+      const long c = static_cast<long>(column) + (side == 0 ? -offset : offset);
+      if (c < 0 || c >= nc || state[c] == SedimentColumns::kNoGround ||
+          (state[c] == SedimentColumns::kWallTop && surface[c] > surface[column])) {
+        ends[side] = End::Wall;
+        break;
+      }
+      reach[side] = offset;
+    }
+  }
+  if (reach[0] + reach[1] == 0) return 0.0;
+  double sx = 0.0, sz = 0.0, sxx = 0.0, sxz = 0.0, n = 0.0;
+  for (long offset = -reach[0]; offset <= reach[1]; ++offset) {
+    const double x = static_cast<double>(offset), z = surface[column + offset];
+    sx += x, sz += z, sxx += x * x, sxz += x * z, n += 1.0;
+  }
+  return std::abs((n * sxz - sx * sz) / (n * sxx - sx * sx)) / kWedgeDr;
+}
+
+TEST(BinghamClosure, EachGrainsSlopeIsTheWalkFromItsOwnColumn) {
+  // A 1:2 slope (26.6 deg), 0.2 m long, dr = 0.005 m.
+  Simulation sim = make(wedge(std::atan(0.5) * 180.0 / 3.14159265358979323846));
+  sim.evaluate(0.0, 0.0);  // the neighbour list
+  const ParticleSet& ps = sim.particles();
+  SedimentColumns::Config config{std::vector<SkeletonPhase>(sim.phases().size()), -1, kWedgeDr, 9.81, {}};
+  config.phases[0].active = true;  // sand, the scene's only phase
+  SedimentColumns sc(config);
+  sc.update(ps, sim.neighbours(), sim.phases());
+
+  int grains = 0, byWall = 0, byHalfWidth = 0, deep = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!sc.supported[i]) continue;
+    ++grains;
+    const std::size_t column = sc.particleColumns()[i];
+    const double depth = std::max(sc.surfaces()[column] - ps.z[i], 0.0);
+    End ends[2];
+    const double expected = walkedSlope(sc, column, depth, ends);
+    // The same sums in the same order but for x, x^2 and the count, integers the skeleton sums in closed
+    // form: equal to the last bit, allowing for a contraction into fused multiply-adds compiled otherwise.
+    EXPECT_DOUBLE_EQ(sc.tanSlope[i], expected) << "grain " << i << " at x = " << ps.x[i] << ", z = " << ps.z[i];
+    byWall += ends[0] == End::Wall;
+    byHalfWidth += ends[1] == End::HalfWidth;
+    deep += depth > 2.0 * kMinHalf * kWedgeDr;
+  }
+  // Every kind of window is met: ended by the tank's wall on the left, by its half-width on the right (the
+  // floor past the toe), and wider than the smallest for the deep grains.
+  ASSERT_GT(grains, 300);
+  EXPECT_GT(byWall, 20);
+  EXPECT_GT(byHalfWidth, 20);
+  EXPECT_GT(deep, 20);
 }
 
 TEST(BinghamClosure, AGrainWithWaterUnderItIsOffTheBed) {
