@@ -1,6 +1,7 @@
 // sph-bench: particle-steps per second of a scene (default cases/dam_break_dry), after a warm-up,
 // for each thread count asked, with the share of each effect and of the neighbour search.
 //   sph-bench [SCENE...] [--steps N] [--warmup N] [--threads 1,2] [--auto] [--load N] [--scaling] [--per-effect]
+//             [--from RUN_DIR]
 // --scaling also runs each scene at dr/2 and dr/4 (one thread) and prints the cost per particle-step:
 // it should stay flat (cost per step growing as N, not faster). --per-effect runs the pair terms in one
 // loop each (pair_loops = "per_effect"), so that their shares show one by one; the fused pass (the
@@ -8,6 +9,9 @@
 // all threads or one, whichever its own timing finds faster (run/thread_choice.hpp). --load N runs every
 // measurement twice, clean and beside N busy single-threaded processes that it starts (and stops), and
 // prints both and their ratio: what a run keeps of its speed on a machine shared with other work.
+// --from RUN_DIR starts every measurement from the newest checkpoint of that run of the scene (as sph-solve
+// --restart): the step of a real flow (a breach under way, its list relisted where the flow runs fast)
+// rather than of the scene's start at rest.
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
@@ -25,6 +29,7 @@
 #include "engine/simulation.hpp"
 #include "scene/size_estimate.hpp"
 #include "integrate/predictor_corrector.hpp"
+#include "run/checkpoint.hpp"
 #include "run/thread_choice.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -61,7 +66,8 @@ class Load {
 };
 
 /// `threads` = 0: the run's own choice between all threads and one (ThreadChoice), as sph-solve's default.
-Figures measure(const std::string& scenePath, const std::string& label, int threads, int warmup, int steps) {
+Figures measure(const std::string& scenePath, const std::string& label, int threads, int warmup, int steps,
+                const std::string& from) {
   const int most = threads > 0 ? threads : omp_get_num_procs();
   omp_set_num_threads(most);
   sedsph::Scene scene = sedsph::readScene(scenePath);
@@ -71,6 +77,13 @@ Figures measure(const std::string& scenePath, const std::string& label, int thre
   const int sortEvery = sim.scene().time.sortInterval;
   double t = 0.0;
   long step = 0;
+  if (!from.empty()) {
+    std::string path;
+    std::vector<std::string> damaged;
+    const sedsph::RunState st = sedsph::readNewestCheckpoint(from, sim, path, damaged);
+    t = st.time;
+    step = st.step;
+  }
   sedsph::ThreadChoice choice(most, threads > 0);
   auto advance = [&](int n) {
     for (int k = 0; k < n; ++k, ++step) {
@@ -80,6 +93,7 @@ Figures measure(const std::string& scenePath, const std::string& label, int thre
     }
   };
   advance(warmup);
+  const double tMeasured = t;  // s, the simulated time the measured steps start from
   const long oneBefore = choice.stepsOnOne();
   const auto before = sim.timings();
   const double nbBefore = sim.neighbourSeconds();
@@ -93,8 +107,9 @@ Figures measure(const std::string& scenePath, const std::string& label, int thre
   f.pairs = static_cast<double>(sim.neighbours().pairs);
   const std::string count = threads > 0 ? std::to_string(threads)
                                          : "auto (" + std::to_string(choice.stepsOnOne() - oneBefore) + " steps on 1)";
-  std::printf("%-40s threads %s: %zu particles, %d steps, %.3f s wall, %.3g particle-steps/s, %.3g pairs/s\n",
-              label.c_str(), count.c_str(), sim.particles().size(), steps, f.seconds,
+  std::printf("%-40s threads %s: %zu particles, %d steps from t = %.4g s, %.3f s wall, %.3g particle-steps/s, "
+              "%.3g pairs/s\n",
+              label.c_str(), count.c_str(), sim.particles().size(), steps, tMeasured, f.seconds,
               static_cast<double>(sim.particles().size()) * steps / f.seconds,
               2.0 * f.pairs * steps / f.seconds);  // two evaluations per step
   double accounted = f.neighbourSeconds;
@@ -159,7 +174,16 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--scaling", scale, "also run each scene at dr/2 and dr/4: cost per particle-step");
   app.add_flag("--per-effect", perEffect, "one loop per pair term, to show each effect's share");
+  std::string from;
+  app.add_option("--from", from,
+                 "start from the newest checkpoint of this run directory of the scene (as sph-solve --restart): "
+                 "the step of the flow under way, not of the scene at rest");
   CLI11_PARSE(app, argc, argv);
+  if (!from.empty() && (scenes.size() != 1 || scale || perEffect)) {
+    std::fprintf(stderr, "sph-bench: --from takes one scene, the one its run directory ran (and neither --scaling "
+                         "nor --per-effect, which change the scene)\n");
+    return 2;
+  }
   try {
     if (scale) {
       for (const auto& s : scenes) scaling(s, warmup, steps);
@@ -172,12 +196,12 @@ int main(int argc, char** argv) {
       if (automatic) counts.push_back(0);
       const std::string label = perEffect ? s + " (per effect)" : s;
       for (int t : counts) {
-        const Figures f = measure(file, label, t, warmup, steps);
+        const Figures f = measure(file, label, t, warmup, steps, from);
         if (t == 1) one = f.seconds;
         if (t > 1 && one > 0.0) std::printf("    speed-up %d threads / 1 thread: %.2f\n", t, one / f.seconds);
         if (load <= 0) continue;
         Load busy(load);
-        const Figures loaded = measure(file, label + " (loaded)", t, warmup, steps);
+        const Figures loaded = measure(file, label + " (loaded)", t, warmup, steps, from);
         std::printf("    beside %d busy process(es): %.1f %% of the clean throughput\n", load,
                     100.0 * f.seconds / loaded.seconds);
       }

@@ -309,4 +309,22 @@ std::vector<std::string> checkpointsNewestFirst(const std::string& dir) {
   return all;
 }
 
+RunState readNewestCheckpoint(const std::string& runDir, Simulation& sim, std::string& path,
+                              std::vector<std::string>& damaged) {
+  // Each read overwrites every restored array and effect state, so a damaged file leaves nothing behind.
+  for (const auto& candidate : checkpointsNewestFirst(runDir + "/checkpoint")) {
+    try {
+      RunState st = readCheckpoint(candidate, sim);
+      path = candidate;
+      return st;
+    } catch (const SceneError&) {
+      throw;
+    } catch (const std::runtime_error& e) {
+      damaged.push_back(e.what());
+    }
+  }
+  throw std::runtime_error(runDir + ": no complete checkpoint to restart from" +
+                           (damaged.empty() ? std::string() : " (" + damaged.front() + ")"));
+}
+
 }  // namespace sedsph

@@ -40,4 +40,10 @@ RunState readCheckpoint(const std::string& path, Simulation& sim);
 /// The checkpoints in `dir`, newest first (none: empty).
 std::vector<std::string> checkpointsNewestFirst(const std::string& dir);
 
+/// Restores into `sim` the newest checkpoint of the run directory `runDir` that reads whole and sets
+/// `path` to it; a damaged one (a disk that filled, a file cut short) is skipped and its error added to
+/// `damaged`. Throws SceneError if the run belongs to another scene, std::runtime_error if none reads.
+RunState readNewestCheckpoint(const std::string& runDir, Simulation& sim, std::string& path,
+                              std::vector<std::string>& damaged);
+
 }  // namespace sedsph

@@ -74,24 +74,10 @@ class Runner {
   }
 
   void resume() {
-    // The newest checkpoint that reads whole; a damaged one (a disk that filled, a file cut short) is
-    // skipped with a warning. Each read overwrites every restored array and effect state.
+    // The newest checkpoint that reads whole; a damaged one is skipped with a warning.
     std::string ckpt;
     std::vector<std::string> damaged;
-    for (const auto& path : checkpointsNewestFirst(dir_ + "/checkpoint")) {
-      try {
-        st_ = readCheckpoint(path, sim_);
-        ckpt = path;
-        break;
-      } catch (const SceneError&) {
-        throw;
-      } catch (const std::runtime_error& e) {
-        damaged.push_back(e.what());
-      }
-    }
-    if (ckpt.empty())
-      throw std::runtime_error(dir_ + ": no complete checkpoint to restart from" +
-                               (damaged.empty() ? std::string() : " (" + damaged.front() + ")"));
+    st_ = readNewestCheckpoint(dir_, sim_, ckpt, damaged);
     st_.nextOutput = nextOutputAfter(sim_.scene().time, st_.time);  // the end time may have changed (--end)
     pvd_.entries() = st_.frames;
     log_.setQuiet(opt_.quiet);
