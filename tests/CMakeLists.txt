@@ -31,6 +31,7 @@ sedsph_test(core_tests unit
   core/kernel_test.cpp
   core/cell_list_test.cpp
   core/neighbour_blocks_test.cpp
+  core/velocity_gradient_test.cpp
   core/periodic_test.cpp
   core/eos_test.cpp
   core/geometry_test.cpp

@@ -5,6 +5,7 @@ namespace sedsph {
 void VelocityGradient::compute(const ParticleSet& ps, const Neighbours& nb) {
   const std::size_t n = ps.size();
   for (auto* v : {&dudx, &dudz, &dwdx, &dwdz, &u, &w}) v->resize(n);
+  still.resize(n);
   const std::vector<double>* gvx = ps.extra.find(fields::kWallVx);
   const std::vector<double>* gvz = ps.extra.find(fields::kWallVz);
   const auto sn = static_cast<std::ptrdiff_t>(n);
@@ -15,6 +16,7 @@ void VelocityGradient::compute(const ParticleSet& ps, const Neighbours& nb) {
     const bool wall = ps.isBoundary(static_cast<std::size_t>(i));
     u[i] = wall && gvx ? (*gvx)[i] : ps.vx[i];
     w[i] = wall && gvz ? (*gvz)[i] : ps.vz[i];
+    still[i] = u[i] == 0.0 && w[i] == 0.0;
   }
   const double* __restrict x = ps.x.data();
   const double* __restrict z = ps.z.data();
@@ -23,10 +25,17 @@ void VelocityGradient::compute(const ParticleSet& ps, const Neighbours& nb) {
   const double* __restrict we = w.data();
   const double* __restrict f = nb.f.data();
   const std::uint32_t* __restrict js = nb.j.data();
+  const std::uint8_t* __restrict st = still.data();
+  const auto atRest = [&](std::ptrdiff_t i) {
+    if (!st[i]) return false;
+    std::uint8_t all = 1;
+    for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) all &= st[js[k]];
+    return all != 0;
+  };
 #pragma omp parallel for schedule(dynamic, kRowsPerChunk)
   for (std::ptrdiff_t i = 0; i < sn; ++i) {
     double xx = 0.0, xz = 0.0, zx = 0.0, zz = 0.0;
-    if (!ps.isBoundary(static_cast<std::size_t>(i))) {
+    if (!ps.isBoundary(static_cast<std::size_t>(i)) && !atRest(i)) {
       const double xi = x[i], zi = z[i], ui = ps.vx[i], wi = ps.vz[i];
       const std::uint32_t kEnd = nb.end[i];
       for (std::uint32_t k = nb.begin[i]; k < kEnd; ++k) {

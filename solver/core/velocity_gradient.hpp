@@ -4,6 +4,10 @@
 //   (grad u)_i = sum_j V_j (u_j - u_i) (x) grad_i W_ij,   V_j = m_j / rho_j,
 // with wall and dummy neighbours entering with their no-slip ghost velocity (fields wall_vx, wall_vz of
 // wall_boundary) so that a fluid particle at a wall sees the shear of the no-slip condition.
+// A row at rest among neighbours at rest (the frozen grains inside a bed: u = w = 0 exactly) is not
+// summed: each of its terms is c (0 - 0) r = +-0, and a sum of signed zeros begun at +0 is +0, so writing
+// +0 gives the bits of the sum.
+#include <cstdint>
 #include <vector>
 
 #include "core/neighbours.hpp"
@@ -14,6 +18,7 @@ namespace sedsph {
 struct VelocityGradient {
   std::vector<double> dudx, dudz, dwdx, dwdz;  // 1/s; u = vx, w = vz
   std::vector<double> u, w;  // m/s, the velocity each particle enters the sums with (walls: ghost)
+  std::vector<std::uint8_t> still;  // 1 where u = w = 0 exactly
   void compute(const ParticleSet& ps, const Neighbours& nb);
 };
 
