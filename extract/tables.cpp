@@ -1,7 +1,9 @@
 // Table writers: Markdown, CSV, LaTeX and the long norms CSV; layout in docs/extract.md.
 #include "tables.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "text.hpp"
@@ -11,6 +13,23 @@ namespace {
 
 /// Decimals of the percentages and orders: as in the paper's Table 1. Count.
 constexpr int kTableDecimals = 2;
+
+/// The successive pairs of runs (k, k + 1) of different dr: the observed order is defined between them
+/// only (a study of scene choices compares runs of one dr).
+std::vector<std::size_t> orderPairs(const ErrorTable& t) {
+  std::vector<std::size_t> ks;
+  for (std::size_t k = 0; k + 1 < t.runs.size(); ++k)
+    if (t.runs[k].dr != t.runs[k + 1].dr) ks.push_back(k);
+  return ks;
+}
+
+/// A run's column: its dr, and its directory's name where another run of the table has the same dr.
+std::string runLabel(const ErrorTable& t, std::size_t k) {
+  const double dr = t.runs[k].dr;
+  const auto same = std::count_if(t.runs.begin(), t.runs.end(), [&](const TableRun& r) { return r.dr == dr; });
+  if (same < 2) return drLabel(dr);
+  return drLabel(dr) + " (" + std::filesystem::path(t.runs[k].path).lexically_normal().filename().string() + ")";
+}
 
 std::string orderLabel(const ErrorTable& t, std::size_t k) {
   return "p (" + formatNumber(t.runs[k].dr) + " / " + formatNumber(t.runs[k + 1].dr) + ")";
@@ -41,22 +60,22 @@ std::string row(const std::vector<std::string>& cells, const std::string& open, 
 
 std::vector<std::string> header(const ErrorTable& t, const std::string& first) {
   std::vector<std::string> h = {first};
-  for (const auto& r : t.runs) h.push_back(drLabel(r.dr));
-  for (std::size_t k = 0; k + 1 < t.runs.size(); ++k) h.push_back(orderLabel(t, k));
+  for (std::size_t k = 0; k < t.runs.size(); ++k) h.push_back(runLabel(t, k));
+  for (std::size_t k : orderPairs(t)) h.push_back(orderLabel(t, k));
   return h;
 }
 
 std::vector<std::string> errorRow(const ErrorTable& t, std::size_t i) {
   std::vector<std::string> cells = {formatNumber(t.times[i])};
   for (const auto& n : t.cells[i]) cells.push_back(cell(n.percent));
-  for (std::size_t k = 0; k + 1 < t.runs.size(); ++k) cells.push_back(cell(order(t, i, k)));
+  for (std::size_t k : orderPairs(t)) cells.push_back(cell(order(t, i, k)));
   return cells;
 }
 
 std::vector<std::string> costRow(const ErrorTable& t, const std::string& label, const std::vector<std::string>& values) {
   std::vector<std::string> cells = {label};
   cells.insert(cells.end(), values.begin(), values.end());
-  cells.resize(1 + t.runs.size() + (t.runs.empty() ? 0 : t.runs.size() - 1), "");
+  cells.resize(1 + t.runs.size() + orderPairs(t).size(), "");
   return cells;
 }
 
@@ -91,7 +110,7 @@ std::string tableCsv(const ErrorTable& t) {
 
 std::string tableLatex(const ErrorTable& t) {
   std::ostringstream out;
-  const std::size_t orders = t.runs.empty() ? 0 : t.runs.size() - 1;
+  const std::size_t orders = orderPairs(t).size();
   out << "\\begin{table}\n\\caption{" << tableCaption(t) << "}\n\\begin{tabular}{l" << std::string(t.runs.size(), 'c')
       << std::string(orders, 'c') << "}\n\\hline\ntime (s) & \\multicolumn{" << t.runs.size()
       << "}{c}{approximate average error (\\%)}";

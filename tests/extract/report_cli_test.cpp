@@ -29,7 +29,8 @@ const double kOrderTolerance = std::log2((1.0 + kBiasBoundDr) / (1.0 - kBiasBoun
 
 double truth(double x) { return kMean + kAmplitude * std::sin(2.0 * M_PI * x / kWavelength); }
 
-std::filesystem::path makeRun(const std::filesystem::path& root, double dr, const std::string& status = "complete") {
+std::filesystem::path makeRun(const std::filesystem::path& root, double dr, const std::string& status = "complete",
+                              const std::string& name = "") {
   std::vector<Frame> frames;
   for (const double t : kTimes) {
     Frame f = emptyFrame(dr, t);
@@ -41,7 +42,7 @@ std::filesystem::path makeRun(const std::filesystem::path& root, double dr, cons
   s.status = status;
   s.steps = static_cast<long>(1.0 / dr);
   s.wallSeconds = 0.01 / dr;
-  const auto dir = root / ("dr" + formatNumber(dr));
+  const auto dir = root / (name.empty() ? "dr" + formatNumber(dr) : name);
   writeRun(dir, frames, s);
   return dir;
 }
@@ -130,6 +131,24 @@ TEST(ReportCli, WithoutExperimentTheFinestRunIsTheLabelledReference) {
   const auto missing = runCommand(EXTRACT_REPORT_EXE, fx.runArgs() + " --curve bed --out '" + out.string() + "'");
   EXPECT_NE(missing.exitCode, 0);
   EXPECT_NE(missing.output.find("--reference-height"), std::string::npos) << missing.output;
+}
+
+TEST(ReportCli, RunsOfOneDrAreLabelledByTheirDirectoriesAndHaveNoOrder) {
+  // A study of scene choices: every run at one dr against the last (the default, the reference, not a
+  // column). Columns named by dr alone would be indistinguishable, and an order between equal dr is not
+  // defined.
+  const auto root = freshDirectory("report-one-dr");
+  const auto a = makeRun(root, 0.01, "complete", "cfl0.35"), b = makeRun(root, 0.01, "complete", "full_reservoir");
+  const auto ref = makeRun(root, 0.01, "complete", "default");
+  const auto out = root / "report";
+  const auto r = runCommand(EXTRACT_REPORT_EXE, "--runs '" + a.string() + "' '" + b.string() + "' '" + ref.string() +
+                                                    "' --curve bed --reference-height 0.2 --times 0.1 --out '" + out.string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string md = readText((out / "table.md").string());
+  EXPECT_NE(md.find("| time (s) | dr = 0.01 m (cfl0.35) | dr = 0.01 m (full_reservoir) |\n|---:|---:|---:|"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| p ("), std::string::npos) << md;
+  EXPECT_NE(md.find("| cost: steps | 100 | 100 |\n"), std::string::npos) << md;
+  EXPECT_NE(readText((out / "table.tex").string()).find("\\begin{tabular}{lcc}"), std::string::npos);
 }
 
 TEST(ReportCli, IncompleteRunsAreRefusedUnlessAllowed) {
