@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 namespace sedsph {
 
 namespace {
@@ -47,9 +49,15 @@ std::size_t SedimentColumns::columnOf(double x, double z) const {
 
 void SedimentColumns::update(const ParticleSet& ps, const Neighbours& nb, const PhaseTable& phases) {
   const std::size_t size = ps.size();
-  for (auto* v : {&pw, &sigmaV, &tanSlope}) v->assign(size, 0.0);
-  supported.assign(size, 0);
+  for (auto* v : {&pw, &sigmaV, &tanSlope}) v->resize(size);
+  supported.resize(size);
   if (size == 0) return;
+  const auto sn = static_cast<std::ptrdiff_t>(size);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < sn; ++i) {
+    pw[i] = sigmaV[i] = tanSlope[i] = 0.0;
+    supported[i] = 0;
+  }
   sortColumns(ps);
   findSupport(ps, nb);
   surface_.assign(columns_, 0.0);
@@ -69,7 +77,6 @@ void SedimentColumns::update(const ParticleSet& ps, const Neighbours& nb, const 
   surface_.swap(filled);
   findReach();
   const double rhoW = cfg_.water < 0 ? 0.0 : phases[static_cast<std::size_t>(cfg_.water)].rho0;
-  const auto sn = static_cast<std::ptrdiff_t>(size);
   // Dynamic: a grain's slope window grows with its depth, and the particles are stored by rows of cells
   // upwards, so the deep grains all lie in the first part of the range (halves by index: 4.3 % of a
   // dr = 0.0025 m breach's samples on one thread, 1.0 % on the other).
@@ -140,24 +147,51 @@ void SedimentColumns::findSupport(const ParticleSet& ps, const Neighbours& nb) {
     std::sort(byHeight_.begin() + static_cast<std::ptrdiff_t>(layerStart_[l]),
               byHeight_.begin() + static_cast<std::ptrdiff_t>(layerStart_[l + 1]),
               [](const Entry& a, const Entry& b) { return a.z != b.z ? a.z < b.z : a.id < b.id; });
+  // The supported grains are the least set closed under "rests on a wall or on a supported grain in
+  // contact below it": any sweep that marks a grain only when one of its supports is marked, and ends with
+  // a sweep bottom up over every unmarked grain, finds exactly that set. First each thread sweeps the grains
+  // of its own strip of columns bottom up, reading only its own strip's marks (so no thread reads what
+  // another writes); then one serial sweep bottom up over the grains left unmarked adds those whose chain
+  // crosses a strip's edge. The set, and so every bit after it, does not depend on the number of strips.
+  const int strips = std::max(1, std::min({cfg_.strips > 0 ? cfg_.strips : omp_get_max_threads(), int{kNoStrip} - 1,
+                                           static_cast<int>(std::min<std::size_t>(columns_, kNoStrip))}));
+  stripOf_.assign(ps.size(), kNoStrip);
+  for (const Entry& e : grains_)
+    stripOf_[e.i] = static_cast<std::uint8_t>(column_[e.i] * static_cast<std::size_t>(strips) / columns_);
   const double contact2 = kContactOverDr * kContactOverDr * cfg_.dr * cfg_.dr;
-  for (const Entry& e : byHeight_) {
-    const std::uint32_t i = e.i;
-    for (std::uint32_t slot = nb.begin[i]; slot < nb.end[i] && !supported[i]; ++slot) {
+  const auto restsOnSupport = [&](std::uint32_t i, int strip) {
+    for (std::uint32_t slot = nb.begin[i]; slot < nb.end[i]; ++slot) {
       const std::uint32_t j = nb.j[slot];
       const double dx = std::abs(nb.rx(ps.x[i], ps.x[j])), dz = ps.z[i] - ps.z[j];
       if (dx * dx + dz * dz >= contact2) continue;
-      if (ps.isBoundary(j) ? dz > kWallConeDzOverDx * dx : supported[j] && dz > kGrainConeDzOverDx * dx)
-        supported[i] = 1;
+      if (ps.isBoundary(j) ? dz > kWallConeDzOverDx * dx
+                           : (strip < 0 || stripOf_[j] == strip) && supported[j] && dz > kGrainConeDzOverDx * dx)
+        return true;
     }
-  }
+    return false;
+  };
+#pragma omp parallel for schedule(static, 1) num_threads(strips)
+  for (int strip = 0; strip < strips; ++strip)
+    for (const Entry& e : byHeight_)
+      if (stripOf_[e.i] == strip && restsOnSupport(e.i, strip)) supported[e.i] = 1;
+  if (strips > 1)
+    for (const Entry& e : byHeight_)
+      if (!supported[e.i] && restsOnSupport(e.i, -1)) supported[e.i] = 1;
 }
 
 void SedimentColumns::scanColumn(const ParticleSet& ps, const PhaseTable& phases, std::size_t column) {
   Entry* first = byColumn_.data() + start_[column];
   Entry* last = byColumn_.data() + start_[column + 1];
-  // Top down. Particles come in cell order, rows of cells upwards, so a column is nearly sorted already.
-  std::sort(first, last, [](const Entry& a, const Entry& b) { return a.z != b.z ? a.z > b.z : a.id < b.id; });
+  // Top down. Particles come in cell order, rows of cells upwards, so a column reversed is nearly sorted
+  // already and an insertion sort takes one comparison a particle, where std::sort took O(n log n). The
+  // order (z descending, then id) is total, so any sort gives the same sequence.
+  std::reverse(first, last);
+  for (Entry* e = first + (first != last); e < last; ++e) {
+    const Entry v = *e;
+    Entry* at = e;
+    for (; at != first && (at[-1].z < v.z || (at[-1].z == v.z && at[-1].id > v.id)); --at) *at = at[-1];
+    *at = v;
+  }
   const double dr = cfg_.dr, gap = kColumnGapOverDr * dr;
   const double rhoWG = cfg_.water < 0 ? 0.0 : phases[static_cast<std::size_t>(cfg_.water)].rho0 * cfg_.g;
   bool wet = false;

@@ -36,6 +36,8 @@ class SedimentColumns {
     double dr = 0.0;                    // m
     double g = 0.0;                     // |g|, m/s^2
     Periodicity periodic;
+    int strips = 0;  // strips of columns the support chain is first swept in (0: one per thread); any
+                     // number gives the same result (tests set it)
   };
   explicit SedimentColumns(Config config) : cfg_(std::move(config)) {}
 
@@ -79,6 +81,8 @@ class SedimentColumns {
   std::vector<std::size_t> column_, start_, fill_;
   std::vector<Entry> byColumn_, byHeight_, grains_;
   std::vector<std::size_t> layerStart_, layerFill_;  // findSupport's counting sort by layers of height
+  static constexpr std::uint8_t kNoStrip = 0xFF;
+  std::vector<std::uint8_t> stripOf_;  // findSupport: per particle, the strip of a grain, else kNoStrip
   std::vector<double> surface_;       // per column: top of its skeleton (supported grains, else walls), m
   std::vector<std::uint8_t> state_;   // per column: kNoGround, kGrainTop or kWallTop
   std::vector<long> reach_[2];        // per column: columns a slope window may take in to the left, right

@@ -373,6 +373,57 @@ TEST(BinghamClosure, EachGrainsSlopeIsTheWalkFromItsOwnColumn) {
   EXPECT_GT(deep, 20);
 }
 
+TEST(BinghamClosure, TheSupportedGrainsDoNotDependOnTheStripsTheChainIsSweptIn) {
+  // A chain of single grains standing diagonally on each other from the floor, 20 to the right and 12
+  // back to the left (each on the one below it at 45 deg, 1.41 dr apart: in contact, inside the cone),
+  // so that it crosses the edges between strips of columns, up to 8 times; and a grain with nothing under
+  // it. Each strip is swept on its own first: a grain whose chain comes from another strip is found by the
+  // last sweep only.
+  std::string scene = R"(
+[resolution]
+dr = 0.01
+[phases.sand]
+rho0 = 2650.0
+mu = 0.6
+[wall.tank]
+polyline = [[0.0, 0.4], [0.0, 0.0], [0.4, 0.0], [0.4, 0.4]]
+[fill.floating]
+phase = "sand"
+box = { min = [0.35, 0.15], max = [0.36, 0.16] }
+[effects.wall_boundary]
+[time]
+end = 1.0
+output_interval = 1.0
+)";
+  constexpr int kUp = 20, kBack = 12;
+  for (int k = 0; k < kUp + kBack; ++k) {
+    const int column = k < kUp ? 5 + k : 5 + 2 * (kUp - 1) - k;  // in dr from the left wall
+    scene += "[fill.g" + std::to_string(k) + "]\nphase = \"sand\"\nbox = { min = [" + std::to_string(0.01 * column) +
+             ", " + std::to_string(0.01 * k) + "], max = [" + std::to_string(0.01 * (column + 1)) + ", " +
+             std::to_string(0.01 * (k + 1)) + "] }\n";
+  }
+  Simulation sim = make(scene);
+  sim.evaluate(0.0, 0.0);  // the neighbour list
+  const ParticleSet& ps = sim.particles();
+  const auto supportedWith = [&](int strips) {
+    SedimentColumns::Config config{std::vector<SkeletonPhase>(sim.phases().size()), -1, kDr, kG, {}};
+    config.phases[0].active = true;
+    config.strips = strips;
+    SedimentColumns sc(config);
+    sc.update(ps, sim.neighbours(), sim.phases());
+    return sc.supported;
+  };
+  const std::vector<std::uint8_t> serial = supportedWith(1);
+  int grains = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!ps.isFluid(i)) continue;
+    ++grains;
+    EXPECT_EQ(serial[i], ps.x[i] > 0.34 ? 0 : 1) << "grain at x = " << ps.x[i] << ", z = " << ps.z[i];
+  }
+  ASSERT_EQ(grains, kUp + kBack + 1);
+  for (int strips : {2, 3, 5, 8}) EXPECT_EQ(supportedWith(strips), serial) << strips << " strips";
+}
+
 TEST(BinghamClosure, AGrainWithWaterUnderItIsOffTheBed) {
   // One grain in the middle of still water, and one on the floor: the first carries no effective stress
   // (it is not on a chain of grains down to a wall) and is a pseudo-fluid; the second rests on the bed.
