@@ -155,9 +155,6 @@ void SedimentColumns::findSupport(const ParticleSet& ps, const Neighbours& nb) {
   // crosses a strip's edge. The set, and so every bit after it, does not depend on the number of strips.
   const int strips = std::max(1, std::min({cfg_.strips > 0 ? cfg_.strips : omp_get_max_threads(), int{kNoStrip} - 1,
                                            static_cast<int>(std::min<std::size_t>(columns_, kNoStrip))}));
-  stripOf_.assign(ps.size(), kNoStrip);
-  for (const Entry& e : grains_)
-    stripOf_[e.i] = static_cast<std::uint8_t>(column_[e.i] * static_cast<std::size_t>(strips) / columns_);
   const double contact2 = kContactOverDr * kContactOverDr * cfg_.dr * cfg_.dr;
   const auto restsOnSupport = [&](std::uint32_t i, int strip) {
     for (std::uint32_t slot = nb.begin[i]; slot < nb.end[i]; ++slot) {
@@ -170,13 +167,18 @@ void SedimentColumns::findSupport(const ParticleSet& ps, const Neighbours& nb) {
     }
     return false;
   };
+  if (strips > 1) {
+    stripOf_.assign(ps.size(), kNoStrip);
+    for (const Entry& e : grains_)
+      stripOf_[e.i] = static_cast<std::uint8_t>(column_[e.i] * static_cast<std::size_t>(strips) / columns_);
 #pragma omp parallel for schedule(static, 1) num_threads(strips)
-  for (int strip = 0; strip < strips; ++strip)
-    for (const Entry& e : byHeight_)
-      if (stripOf_[e.i] == strip && restsOnSupport(e.i, strip)) supported[e.i] = 1;
-  if (strips > 1)
-    for (const Entry& e : byHeight_)
-      if (!supported[e.i] && restsOnSupport(e.i, -1)) supported[e.i] = 1;
+    for (int strip = 0; strip < strips; ++strip)
+      for (const Entry& e : byHeight_)
+        if (stripOf_[e.i] == strip && restsOnSupport(e.i, strip)) supported[e.i] = 1;
+  }
+  // On one strip, this is the whole pass.
+  for (const Entry& e : byHeight_)
+    if (!supported[e.i] && restsOnSupport(e.i, -1)) supported[e.i] = 1;
 }
 
 void SedimentColumns::scanColumn(const ParticleSet& ps, const PhaseTable& phases, std::size_t column) {
