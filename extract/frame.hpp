@@ -1,6 +1,7 @@
 #pragma once
-// One VTU frame of a run (docs/output-format.md), as far as extract needs it: positions, phase and kind
-// of every particle and the frame's field data. Read through VTK's XML reader; no solver code involved.
+// One frame of a run (docs/output-format.md), as far as extract needs it: positions, phase and kind of
+// every particle and the frame's field data. Read through VTK's XML readers, from a VTU file or from a
+// .pvtu and its pieces (the parallel form); no solver code involved.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,8 +28,10 @@ struct Frame {
   int phaseIndex(const std::string& name) const;
 };
 
-/// Reads a frame; throws ExtractError when the file is missing, unreadable or lacks `phase`,
-/// `phase_names` or `dr`. A missing `kind` array means every particle with a phase is fluid.
+/// Reads a frame: a `.pvtu` file with its pieces (points in the order it lists them, field data from the
+/// pieces), any other file as VTU. Throws ExtractError when the file or one of its pieces is missing or
+/// unreadable, or the frame lacks `phase`, `phase_names` or `dr`. A missing `kind` array means every
+/// particle with a phase is fluid.
 Frame readFrame(const std::filesystem::path& file);
 
 /// Writes a frame in the contract format (float32 points, zlib, appended raw): used by the test fixtures

@@ -12,6 +12,7 @@ add_executable(extract_tests
   geometry_checks.cpp
   input_fuzz_test.cpp      # fuzzed frames, .pvd, experiment and WebPlotDigitizer files
   norms_test.cpp
+  pieces_test.cpp          # the parallel form: a .pvtu and its pieces
   profile_cli_test.cpp
   report_cli_test.cpp
   synthetic.cpp

@@ -14,6 +14,23 @@ constexpr int kFloorRows = 3;
 /// Uniform in [-1, 1] from raw mt19937 output (the standard distributions are not portable).
 double symmetricUnit(std::mt19937& rng) { return 2.0 * (static_cast<double>(rng()) / 4294967295.0) - 1.0; }
 
+/// The elements [begin, begin + n) of v.
+template <class T>
+std::vector<T> slice(const std::vector<T>& v, std::size_t begin, std::size_t n) {
+  const auto first = v.begin() + static_cast<std::ptrdiff_t>(begin);
+  return {first, first + static_cast<std::ptrdiff_t>(n)};
+}
+
+/// Piece k holds shares[k] of n particles, the last piece what is left.
+std::vector<std::size_t> pieceSizes(std::size_t n, const std::vector<double>& shares) {
+  std::vector<std::size_t> sizes;
+  std::size_t left = n;
+  for (std::size_t k = 0; k + 1 < shares.size(); ++k)
+    left -= sizes.emplace_back(static_cast<std::size_t>(shares[k] * static_cast<double>(n)));
+  sizes.push_back(left);
+  return sizes;
+}
+
 }  // namespace
 
 Frame emptyFrame(double dr, double time) {
@@ -59,14 +76,42 @@ void addFloor(Frame& f, double x0, double x1) {
                   row == 0 ? ParticleKind::Wall : ParticleKind::Dummy);
 }
 
-void writeRun(const std::filesystem::path& dir, const std::vector<Frame>& frames, const SummaryFields& s) {
+std::vector<std::filesystem::path> writePieces(const Frame& frame, const std::vector<std::size_t>& sizes,
+                                               const std::filesystem::path& pvtu) {
+  std::vector<std::filesystem::path> files;
+  std::ofstream out(pvtu);
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+      << "<PUnstructuredGrid GhostLevel=\"0\">\n<PPointData>\n"   // the arrays and types writeFrame writes
+      << "  <PDataArray type=\"Int32\" Name=\"phase\"/>\n  <PDataArray type=\"Int32\" Name=\"kind\"/>\n</PPointData>\n"
+      << "<PPoints><PDataArray type=\"Float32\" NumberOfComponents=\"3\"/></PPoints>\n";
+  std::size_t begin = 0;
+  for (const std::size_t n : sizes) {
+    Frame piece = frame;
+    piece.x = slice(frame.x, begin, n);
+    piece.z = slice(frame.z, begin, n);
+    piece.phase = slice(frame.phase, begin, n);
+    piece.kind = slice(frame.kind, begin, n);
+    begin += n;
+    files.push_back(pvtu.parent_path() / (pvtu.stem().string() + "_" + std::to_string(files.size()) + ".vtu"));
+    writeFrame(piece, files.back());
+    out << "<Piece Source=\"" << files.back().filename().string() << "\"/>\n";
+  }
+  out << "</PUnstructuredGrid>\n</VTKFile>\n";
+  return files;
+}
+
+void writeRun(const std::filesystem::path& dir, const std::vector<Frame>& frames, const SummaryFields& s,
+              const std::vector<double>& pieceShares) {
   std::filesystem::create_directories(dir / "frames");
   std::ofstream pvd(dir / "particles.pvd");
   pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
   for (std::size_t k = 0; k < frames.size(); ++k) {
     char name[32];
-    std::snprintf(name, sizeof name, "frame_%06zu.vtu", k);
-    writeFrame(frames[k], dir / "frames" / name);
+    std::snprintf(name, sizeof name, pieceShares.empty() ? "frame_%06zu.vtu" : "frame_%06zu.pvtu", k);
+    if (pieceShares.empty())
+      writeFrame(frames[k], dir / "frames" / name);
+    else
+      writePieces(frames[k], pieceSizes(frames[k].size(), pieceShares), dir / "frames" / name);
     pvd << "  <DataSet timestep=\"" << frames[k].time << "\" group=\"\" part=\"0\" file=\"frames/" << name << "\"/>\n";
   }
   pvd << "</Collection>\n</VTKFile>\n";

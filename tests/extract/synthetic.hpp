@@ -38,8 +38,17 @@ struct SummaryFields {
   std::string events = "";   // JSON members, e.g. "\"overtopping_start\": 0.5"
 };
 
-/// RUN/frames/frame_NNNNNN.vtu, RUN/particles.pvd and RUN/summary.json for these frames.
-void writeRun(const std::filesystem::path& dir, const std::vector<Frame>& frames, const SummaryFields& summary = {});
+/// The parallel form of `frame` (docs/output-format.md): pieces STEM_k.vtu holding, in order, `sizes[k]`
+/// of its particles (a size may be 0; the sizes sum to frame.size()), each with the frame's field data,
+/// and `pvtu` listing them. Returns the piece files.
+std::vector<std::filesystem::path> writePieces(const Frame& frame, const std::vector<std::size_t>& sizes,
+                                               const std::filesystem::path& pvtu);
+
+/// RUN/frames/frame_NNNNNN.vtu, RUN/particles.pvd and RUN/summary.json for these frames. With `pieceShares`,
+/// each frame is written in the parallel form instead, frame_NNNNNN.pvtu listed in the .pvd: piece k holds
+/// that share of its particles (the last piece what is left).
+void writeRun(const std::filesystem::path& dir, const std::vector<Frame>& frames, const SummaryFields& summary = {},
+              const std::vector<double>& pieceShares = {});
 
 /// A fresh empty directory under the system temp directory, named after the running test.
 std::filesystem::path freshDirectory(const std::string& name);
