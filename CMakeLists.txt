@@ -29,6 +29,21 @@ message(STATUS "sedsph: VTK ${VTK_VERSION} from ${VTK_DIR}")
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# MPI (OpenMPI from Debian, libopenmpi-dev) for runs on several ranks (docs/parallel.md); without it the
+# program is the same but runs on one machine only.
+option(SEDSPH_MPI "Build distributed runs with MPI when it is found" ON)
+set(SEDSPH_HAVE_MPI OFF)
+if(SEDSPH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(SEDSPH_HAVE_MPI ON)
+    message(STATUS "sedsph: MPI ${MPI_CXX_VERSION} found: distributed runs on (mpirun -np N sph-solve ...)")
+  else()
+    message(STATUS "sedsph: MPI not found (install libopenmpi-dev): distributed runs are off")
+  endif()
+else()
+  message(STATUS "sedsph: SEDSPH_MPI=OFF: distributed runs are off")
+endif()
 
 add_subdirectory(common)    # what solver and extract share without extract including solver code
 add_subdirectory(solver)

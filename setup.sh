@@ -9,7 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake paraview python3-paraview paraview-dev libcgal-dev libeigen3-dev
-          libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev xvfb xauth python3-matplotlib)
+          libgtest-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev xvfb xauth python3-matplotlib
+          libopenmpi-dev openmpi-bin)
 BUILD_DIR=${SEDSPH_BUILD_DIR:-build}
 JOBS=${SEDSPH_JOBS:-$(nproc)}
 

@@ -1,5 +1,6 @@
 # The solver: one static library per layer, from the ground up,
 #   core       particles, kernel, cell list, neighbours, geometry, constants (nothing above it)
+#   parallel   the ranks of a distributed run (MPI when built with it) and the decomposition in slabs
 #   io         file formats: scene-file tables (toml++), VTU/PVD, JSON
 #   scene      the typed scene model, its reader, the initial state and its size estimate
 #   effects    the physics, one effect per file, and the pair pass
@@ -8,7 +9,7 @@
 #   run        the run loop, checkpoints, the run directory, log and summary
 # and thin executables over them. Each layer sees only its own headers and those of the layers below it
 # (an include root of symbolic links, made here), so an include that runs up the house fails to build.
-set(SEDSPH_LAYERS core io scene effects engine integrate run)
+set(SEDSPH_LAYERS core parallel io scene effects engine integrate run)
 
 function(sedsph_layer layer)
   set(root ${CMAKE_CURRENT_BINARY_DIR}/layers/${layer})
@@ -35,12 +36,22 @@ sedsph_layer(core
   core/velocity_gradient.cpp)
 target_link_libraries(sedsph_core PUBLIC OpenMP::OpenMP_CXX)
 
+sedsph_layer(parallel
+  parallel/comm.cpp
+  parallel/decomposition.cpp
+  parallel/particle_records.cpp)
+target_link_libraries(sedsph_parallel PUBLIC sedsph_core)
+if(SEDSPH_HAVE_MPI)
+  target_compile_definitions(sedsph_parallel PRIVATE SEDSPH_HAVE_MPI)
+  target_link_libraries(sedsph_parallel PRIVATE MPI::MPI_CXX)
+endif()
+
 sedsph_layer(io
   io/json_writer.cpp
   io/params.cpp
   io/pvd_series.cpp
   io/vtu_writer.cpp)
-target_link_libraries(sedsph_io PUBLIC sedsph_core sedsph_common
+target_link_libraries(sedsph_io PUBLIC sedsph_parallel sedsph_common
                       PRIVATE tomlplusplus::tomlplusplus VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
 sedsph_layer(scene

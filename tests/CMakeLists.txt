@@ -54,6 +54,18 @@ sedsph_test(case_tests cases
   cases/restart_test.cpp
   cases/watchdog_test.cpp)
 
+# Several MPI ranks give the frames of one (label mpi); without MPI the tests skip, saying so.
+add_executable(mpi_tests mpi/ranks_test.cpp)
+target_link_libraries(mpi_tests PRIVATE sedsph_test_support GTest::gtest_main)
+if(SEDSPH_HAVE_MPI)
+  target_compile_definitions(mpi_tests PRIVATE kMpiBuilt=true MPIEXEC_EXE="${MPIEXEC_EXECUTABLE}"
+                             SPH_SOLVE_EXE="$<TARGET_FILE:sph-solve>")
+else()
+  target_compile_definitions(mpi_tests PRIVATE kMpiBuilt=false MPIEXEC_EXE="mpirun" SPH_SOLVE_EXE="$<TARGET_FILE:sph-solve>")
+endif()
+add_dependencies(mpi_tests sph-solve)
+gtest_discover_tests(mpi_tests PROPERTIES LABELS mpi ENVIRONMENT OMP_WAIT_POLICY=PASSIVE DISCOVERY_TIMEOUT 60)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/extract/CMakeLists.txt)
   add_subdirectory(extract)
 endif()

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "effects/registry.hpp"
+#include "parallel/comm.hpp"
 #include "run/runner.hpp"
 
 namespace {
@@ -29,6 +30,8 @@ void listEffects() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sedsph::MpiSession mpi(argc, argv);  // mpirun -np N: N ranks (docs/parallel.md)
+  if (!mpi.ok()) return sedsph::kExitBadInput;
   sedsph::RunOptions opt;
   CLI::App app{"sedsph: 2D weakly compressible SPH for water-sediment flows. Writes VTU frames, a .pvd "
                "collection, checkpoints and summary.json into the run directory."};

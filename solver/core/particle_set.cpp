@@ -10,6 +10,7 @@ void ParticleSet::resize(std::size_t n) {
   for (auto* v : {&phase, &body, &rigid}) v->resize(n, 0);
   kind.resize(n, Kind::Fluid);
   id.resize(n, 0);
+  if (!ghost.empty()) ghost.resize(n, 0);
   extra.resize(n);
 }
 
@@ -49,6 +50,7 @@ void ParticleSet::permute(std::span<const std::uint32_t> order) {
   for (auto* v : {&phase, &body, &rigid}) applyPermutation(*v, order, scratchByte_);
   applyPermutation(kind, order, scratchKind_);
   applyPermutation(id, order, scratchId_);
+  if (!ghost.empty()) applyPermutation(ghost, order, scratchByte_);
   extra.permute(order);
 }
 

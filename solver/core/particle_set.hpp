@@ -42,6 +42,10 @@ struct ParticleSet {
   std::vector<std::uint8_t> rigid;    // rigid::k*: the rigid part of the sediment (paper sec 4)
   std::vector<std::uint32_t> id;      // stable id, survives sorting and recycling
   FieldRegistry extra;
+  /// On several ranks (parallel/decomposition): 1 for a ghost, a copy of a particle another rank owns and
+  /// steps; its values are that rank's, refreshed before every evaluation, and what it computes itself is
+  /// discarded. Empty on one rank (no ghosts). Reordered with the other arrays; not saved in checkpoints.
+  std::vector<std::uint8_t> ghost;
   /// Changes whenever particles are added, removed or reordered (resize, add, removeIf, permute): data
   /// indexed by particle (the neighbour list) that was made for another layout is stale.
   std::uint64_t layout = 0;
@@ -50,6 +54,7 @@ struct ParticleSet {
   bool isFluid(std::size_t i) const { return kind[i] == Kind::Fluid; }
   /// Wall and dummy particles (fixed or moving walls); fluid and buffer particles carry a phase.
   bool isBoundary(std::size_t i) const { return kind[i] == Kind::Wall || kind[i] == Kind::Dummy; }
+  bool isGhost(std::size_t i) const { return !ghost.empty() && ghost[i] != 0; }
 
   // Ids: new particles take the oldest released id first, else the next unused one (recycling keeps the
   // ids compact and the choice deterministic). Both are saved in checkpoints.

@@ -23,7 +23,7 @@ class LaminarViscosity final : public PairTermEffect<LaminarViscosityTerm> {
     const auto n = static_cast<std::ptrdiff_t>(ps.size());
 #pragma omp parallel for schedule(static) reduction(max : nuMax)
     for (std::ptrdiff_t i = 0; i < n; ++i)
-      if (!ps.isBoundary(static_cast<std::size_t>(i)) && !ps.rigid[i]) nuMax = std::max(nuMax, ps.mu[i] / ps.rho[i]);
+      if (!ps.isBoundary(static_cast<std::size_t>(i)) && !ps.rigid[i] && !ps.isGhost(static_cast<std::size_t>(i))) nuMax = std::max(nuMax, ps.mu[i] / ps.rho[i]);
     if (nuMax <= 0.0) return std::nullopt;
     return TimeStepLimit{viscousFactor_ * ctx.run.h * ctx.run.h / nuMax, "viscous"};
   }

@@ -66,7 +66,10 @@ class SpsTurbulence final : public Effect {
 
   std::optional<TimeStepLimit> maxDt(const StepContext& ctx) const override {
     const std::vector<double>* nut = ctx.ps.extra.find("nu_t");
-    const double nuMax = nut && !nut->empty() ? *std::max_element(nut->begin(), nut->end()) : 0.0;
+    double nuMax = 0.0;  // over the particles this rank steps (not its ghosts)
+    if (nut)
+      for (std::size_t i = 0; i < nut->size(); ++i)
+        if (!ctx.ps.isGhost(i)) nuMax = std::max(nuMax, (*nut)[i]);
     if (!(nuMax > 0.0)) return std::nullopt;
     return TimeStepLimit{viscousFactor_ * ctx.run.h * ctx.run.h / nuMax, "sps"};
   }

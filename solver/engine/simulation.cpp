@@ -1,9 +1,11 @@
 #include "engine/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <string_view>
 
 #include "scene/initial_state.hpp"
 #include "effects/pair_terms.hpp"
@@ -20,6 +22,34 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 NeighbourList::Policy neighbourPolicy(const Scene& s, const RunConstants& run) {
   return {s.time.fixedDt ? *s.time.fixedDt : s.time.cfl * run.h / run.c0, s.time.sortInterval, s.neighboursPerStep,
           run.periodic};
+}
+
+/// Effects whose work is local to a particle and its neighbours within one evaluation: they run on several
+/// ranks. The others (the sediment's column scan, inflow, outflow, events, budgets) need global sums or
+/// recycling across ranks, not built yet (docs/parallel.md).
+constexpr std::array<std::string_view, 11> kDistributedEffects = {
+    "tait_eos",         "continuity",  "pressure_gradient", "laminar_viscosity", "gravity",     "wall_boundary",
+    "density_diffusion", "free_surface", "gate",             "artificial_viscosity", "sps_turbulence"};
+/// How many list radii an owned particle's rates reach in one evaluation: the wall values from the fluid
+/// (1), the velocity gradient with them (2), the stresses of the neighbours read by the pair terms (3), one
+/// more for the density diffusion's gradient. Dimensionless.
+constexpr double kHaloRadii = 4.0;
+/// The ghosts' margin for motion, in list radii: they are chosen again at a step's start once a particle has
+/// moved by a quarter of it (half a radius, 1.5 dr at h = 1.2 dr), so that a step, which moves a particle by
+/// less than cfl h, cannot take one beyond half of it. Dimensionless.
+constexpr double kMarginRadii = 2.0;
+
+/// The step of every rank's limit, and its criterion (from the rank that set it).
+TimeStepLimit globalLimit(const TimeStepLimit& mine) {
+  static const std::array<std::string_view, 8> kKnown = {"cfl", "force", "viscous", "sps", "bingham", "settling",
+                                                         "shifting", "-"};
+  const Comm& comm = Comm::world();
+  const double dt = comm.minimum(mine.dt);
+  const int from = comm.firstRankWith(mine.dt == dt);
+  const std::string name = comm.broadcast(std::string(mine.criterion), from);
+  for (std::string_view k : kKnown)
+    if (k == name) return {dt, k};
+  return {dt, "other rank"};
 }
 
 const std::vector<std::string> kCoreFields = {"velocity", "pressure", "density", "phase", "id",
@@ -136,6 +166,7 @@ void Simulation::runStage(Stage stage, StepContext& ctx, bool checkEach, std::st
 
 std::string Simulation::evaluate(double t, double dt, bool checkEach) {
   std::string culprit;
+  if (decomposition_) decomposition_->refresh(ps_);  // ghosts take their owners' state
   gradient_.invalidate();
   StepContext ctx{ps_, list_.pairs(), kernel_, phases_, run_, t, dt, &gradient_};
   runStage(Stage::Kinematics, ctx, checkEach, culprit);
@@ -172,7 +203,7 @@ TimeStepLimit Simulation::chooseDt(double t) const {
   const auto n = static_cast<std::ptrdiff_t>(ps_.size());
 #pragma omp parallel for schedule(static) reduction(max : v2max, a2max)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (ps_.isBoundary(static_cast<std::size_t>(i))) continue;
+    if (ps_.isBoundary(static_cast<std::size_t>(i)) || ps_.isGhost(static_cast<std::size_t>(i))) continue;
     v2max = std::max(v2max, ps_.vx[i] * ps_.vx[i] + ps_.vz[i] * ps_.vz[i]);
     a2max = std::max(a2max, ps_.ax[i] * ps_.ax[i] + ps_.az[i] * ps_.az[i]);
   }
@@ -185,13 +216,20 @@ TimeStepLimit Simulation::chooseDt(double t) const {
   StepContext ctx{const_cast<ParticleSet&>(ps_), list_.pairs(), kernel_, phases_, run_, t, 0.0, nullptr};
   for (const auto& e : effects_)
     if (auto lim = e->maxDt(ctx); lim && lim->dt < best.dt) best = *lim;
+  if (decomposition_) best = globalLimit(best);
   // A fixed step (the paper's 2e-4 s for the dam break) is taken as given; the summary counts the steps
   // where it exceeded the stable limit ("fixed_above_stable") so an unstable choice is visible.
   if (scene_.time.fixedDt) return {*scene_.time.fixedDt, *scene_.time.fixedDt > best.dt ? "fixed_above_stable" : "fixed"};
   return best;
 }
 
+bool Simulation::beginStep(bool sort) {
+  if (sort) sortByCell();
+  return sort || (decomposition_ && decomposition_->renew(ps_));
+}
+
 void Simulation::sortByCell() {
+  if (decomposition_) return decomposition_->sort(ps_);
   // The search's grid, so that a list built right after the sort has its rows ascending already.
   sortCells_.rebuild(ps_.x, ps_.z, list_.gridEdge(), run_.periodic);
   const auto sorted = sortCells_.sorted();
@@ -214,6 +252,31 @@ std::vector<EffectTiming> Simulation::timings() const {
   }
   if (!pass.empty()) out.push_back({"pair pass (" + pass + ")", pairPassSeconds_});
   return out;
+}
+
+void Simulation::distribute(const Comm& comm) {
+  if (!comm.distributed()) return;
+  const auto& supported = kDistributedEffects;
+  // Diagnostic effects measure the frames only, which rank 0 gathers whole: they run as on one rank.
+  for (const auto& e : effects_)
+    if (e->stage() != Stage::Diagnostic && std::find(supported.begin(), supported.end(), e->name()) == supported.end()) {
+      std::string list;
+      for (const auto& n : supported) list += (list.empty() ? "" : ", ") + std::string(n);
+      scene_.root.table("effects").fail("effect '" + std::string(e->name()) + "' does not run on several MPI ranks yet "
+                                        "(docs/parallel.md); on " + std::to_string(comm.size()) + " ranks a scene may "
+                                        "list: " + list + " and the diagnostics; run it without mpirun");
+    }
+  if (run_.periodic.active())
+    scene_.root.table("domain").fail("periodic_x", "a periodic domain does not run on several MPI ranks yet");
+  // Each owned particle's rates depend on particles up to kHaloRadii list radii away (see above); the
+  // ghosts reach that far plus the margin (kMarginRadii).
+  const double radius = 2.0 * list_.gridEdge(), margin = kMarginRadii * radius;
+  decomposition_ = std::make_unique<Decomposition>(comm, list_.gridEdge(), kHaloRadii * radius + margin, margin);
+  decomposition_->distribute(ps_);
+}
+
+void Simulation::gatherParticles(ParticleSet& whole) const {
+  if (decomposition_) decomposition_->gather(ps_, whole);
 }
 
 long firstNonFinite(const ParticleSet& ps) {

@@ -12,6 +12,7 @@
 #include "core/neighbour_list.hpp"
 #include "scene/scene.hpp"
 #include "effects/effect.hpp"
+#include "parallel/decomposition.hpp"
 
 namespace sedsph {
 
@@ -38,8 +39,20 @@ class Simulation {
   /// The stable step for the state last evaluated: min over the acoustic CFL limit, the force
   /// limit and every effect's limit (or the scene's fixed dt). The limiter is recorded.
   TimeStepLimit chooseDt(double t) const;
-  /// Reorders all particles by cell (memory locality for the neighbour loops).
+  /// Reorders all particles by cell (memory locality for the neighbour loops); on several ranks, the same
+  /// order across the ranks, with particles migrating to the rank that owns their cell column.
   void sortByCell();
+  /// The start of a step: the cell sort when `sort`; on several ranks otherwise the ghosts chosen again if
+  /// the particles have moved far enough. Returns whether the storage changed (the rates must be evaluated).
+  bool beginStep(bool sort);
+  /// Splits the run over the ranks of `comm` (docs/parallel.md): from here each rank steps its slab, with
+  /// ghosts around it. Throws SceneError when the scene needs what is not distributed yet. One rank: no-op.
+  void distribute(const Comm& comm);
+  const Decomposition* decomposition() const { return decomposition_.get(); }
+  /// On several ranks: rank 0 receives every rank's particles in the order of one rank (see Decomposition).
+  void gatherParticles(ParticleSet& whole) const;
+  /// Exchanges the particles with `other` (rank 0 shows the gathered state to the frame and summary writers).
+  void swapParticles(ParticleSet& other) { std::swap(ps_, other); }
 
   ParticleSet& particles() { return ps_; }
   const ParticleSet& particles() const { return ps_; }
@@ -81,6 +94,7 @@ class Simulation {
   LazyVelocityGradient gradient_;
   CellList sortCells_;
   std::vector<std::uint32_t> order_;
+  std::unique_ptr<Decomposition> decomposition_;  // several ranks only
 };
 
 /// Index of the first particle with a non-finite state or rate, or -1.

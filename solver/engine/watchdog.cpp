@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "parallel/comm.hpp"
 #include "scene/initial_state.hpp"
 
 namespace sedsph {
@@ -19,7 +20,10 @@ Watchdog::Watchdog(const Simulation& sim) {
   const ParticleSet& ps = sim.particles();
   xmin_ = zmin_ = std::numeric_limits<double>::max();
   xmax_ = zmax_ = -xmin_;
-  const bool anyWall = std::any_of(ps.kind.begin(), ps.kind.end(), [](Kind k) { return k != Kind::Fluid; });
+  // On several ranks each holds a slab: the domain is that of all of them (a collective call).
+  const Comm& comm = Comm::world();
+  const bool anyWall =
+      comm.any(std::any_of(ps.kind.begin(), ps.kind.end(), [](Kind k) { return k != Kind::Fluid; }));
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (anyWall && !ps.isBoundary(i)) continue;
     xmin_ = std::min(xmin_, ps.x[i]);
@@ -28,6 +32,8 @@ Watchdog::Watchdog(const Simulation& sim) {
     zmax_ = std::max(zmax_, ps.z[i]);
   }
   for (std::size_t i = 0; i < ps.size(); ++i) zmax_ = std::max(zmax_, ps.z[i]);
+  xmin_ = comm.minimum(xmin_), zmin_ = comm.minimum(zmin_);
+  xmax_ = comm.maximum(xmax_), zmax_ = comm.maximum(zmax_);
   const double margin = sim.kernel().support();
   for (const auto& w : sim.scene().walls) {  // each polyline's band: its points' box grown by its reach
     Region line;
@@ -79,7 +85,7 @@ std::optional<WatchdogFailure> Watchdog::check(const Simulation& sim) const {
 #pragma omp parallel for schedule(static) reduction(|| : any)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    if (ps.isBoundary(i) || any) continue;
+    if (ps.isBoundary(i) || ps.isGhost(i) || any) continue;  // a ghost is its owner's to check
     any = nonFinite(ps, i) || outOfDensity(sim, i) || outOfDomain(ps, i);
     for (std::size_t w = 0; w < walls && !any; ++w) any = behindWall(sim, w, i);
   }
@@ -94,7 +100,7 @@ std::optional<WatchdogFailure> Watchdog::check(const Simulation& sim) const {
   auto scan = [&](const char* check, auto&& fails) {  // the first check that fails names the failure
     if (!f.check.empty() && f.check != check) return;
     for (std::size_t i = 0; i < ps.size(); ++i)
-      if (!ps.isBoundary(i) && fails(i)) flag(check, i);
+      if (!ps.isBoundary(i) && !ps.isGhost(i) && fails(i)) flag(check, i);
   };
   scan("non-finite", [&](std::size_t i) { return nonFinite(ps, i); });
   scan("density", [&](std::size_t i) { return outOfDensity(sim, i); });

@@ -30,12 +30,14 @@ bool PredictorCorrector::restoreStart(ParticleSet& ps) const {
 TimeStepLimit PredictorCorrector::step(Simulation& sim, double t, double maxDt, bool sort, bool evaluated) {
   ParticleSet& ps = sim.particles();
   const bool oneEvaluation = sim.scene().time.scheme == TimeScheme::OneEvaluation;
-  if (sort) sim.sortByCell();  // the rates of the last evaluation are reordered with the particles
+  // The rates of the last evaluation are reordered with the particles; on several ranks the ghosts may be
+  // chosen again here, at the one point of a step where the storage may change.
+  const bool relaid = sim.beginStep(sort);
   if (oneEvaluation) {
     // The latest rates known: the corrector's of the previous step, or the current state's after a frame.
     // Only a fresh start (or a restart, which evaluates as the uninterrupted run did for its frame) has none.
     if (!evaluated && !haveRates_) sim.evaluate(t, 0.0);
-  } else if (sort || !evaluated) {
+  } else if (relaid || !evaluated) {
     // Rates are evaluated after any reordering, so that a restarted run (which loads the unsorted state)
     // sums every neighbour list in the same order as the uninterrupted one.
     sim.evaluate(t, 0.0);

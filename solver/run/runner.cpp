@@ -21,6 +21,7 @@
 #include "run/run_log.hpp"
 #include "run/summary.hpp"
 #include "run/thread_choice.hpp"
+#include "parallel/comm.hpp"
 
 namespace sedsph {
 
@@ -60,31 +61,39 @@ class Runner {
         threads_(omp_get_max_threads()), choice_(threads_, opt.threads > 0) {}
 
   void startFresh() {
-    startStats(sim_, st_);
-    createDirectories(dir_);
-    writeRunMarker(dir_);
-    createDirectories(dir_ + "/frames");
-    createDirectories(dir_ + "/checkpoint");
-    writeFileAtomically(dir_ + "/scene.toml", sim_.scene().root.dump());
-    log_.setQuiet(opt_.quiet);
-    log_.open(dir_ + "/log.txt", false);
-    describeRun();
+    log_.setQuiet(opt_.quiet || !comm_.root());
+    onRoot(true, [&] {
+      startStats(sim_, st_);
+      createDirectories(dir_);
+      writeRunMarker(dir_);
+      createDirectories(dir_ + "/frames");
+      createDirectories(dir_ + "/checkpoint");
+      writeFileAtomically(dir_ + "/scene.toml", sim_.scene().root.dump());
+      log_.open(dir_ + "/log.txt", false);
+      describeRun();
+    });
+    if (!comm_.root()) startStats(sim_, st_);  // its own particles: the per-step density bounds
     sim_.evaluate(0.0, 0.0);
     writeOutput();
   }
 
   void resume() {
-    // The newest checkpoint that reads whole; a damaged one is skipped with a warning.
+    // The newest checkpoint that reads whole; a damaged one is skipped with a warning. On several ranks every
+    // rank reads it (the whole state, as one rank writes it) and then keeps its slab: any rank count resumes.
     std::string ckpt;
     std::vector<std::string> damaged;
     st_ = readNewestCheckpoint(dir_, sim_, ckpt, damaged);
     st_.nextOutput = nextOutputAfter(sim_.scene().time, st_.time);  // the end time may have changed (--end)
+    sim_.distribute(comm_);
     pvd_.entries() = st_.frames;
-    log_.setQuiet(opt_.quiet);
-    log_.open(dir_ + "/log.txt", true);
-    for (const auto& d : damaged) log_.line("warning: skipped " + d);
-    log_.line("restart from " + ckpt + " at t = " + std::to_string(st_.time) + " s, step " + std::to_string(st_.step));
-    describeRun();
+    log_.setQuiet(opt_.quiet || !comm_.root());
+    onRoot(true, [&] {
+      log_.open(dir_ + "/log.txt", true);
+      for (const auto& d : damaged) log_.line("warning: skipped " + d);
+      log_.line("restart from " + ckpt + " at t = " + std::to_string(st_.time) + " s, step " +
+                std::to_string(st_.step) + (comm_.distributed() ? " on " + std::to_string(comm_.size()) + " MPI ranks" : ""));
+      describeRun();
+    });
     evaluated_ = false;
   }
 
@@ -100,6 +109,7 @@ class Runner {
         lim = pc_.step(sim_, tStart, target - tStart, st_.step % ts.sortInterval == 0, evaluated_);
         choice_.stepDone(std::chrono::duration<double>(Clock::now() - stepStart).count());
       } catch (const std::runtime_error& e) {  // e.g. the cell list met a non-finite position
+        if (comm_.distributed()) abortRanks(tStart, e.what());
         return fail(tStart, lim.dt, e.what());
       }
       evaluated_ = false;
@@ -110,7 +120,8 @@ class Runner {
                   " s exceeds the stable limit (CFL, force or viscous) at t = " + std::to_string(tStart) +
                   " s; summary.json counts such steps under dt_limiter_counts.fixed_above_stable");
       sampleStats(sim_, st_);
-      if (watchdog_.check(sim_)) return fail(tStart, lim.dt, "");
+      if (comm_.any(watchdog_.check(sim_).has_value()))
+        return comm_.distributed() ? failDistributed(tStart, lim.dt) : fail(tStart, lim.dt, "");
       if (auto line = progress.update(st_.time, st_.step, lim.dt, lim.criterion); !line.empty()) log_.line(line);
       const bool lastStep = opt_.maxSteps > 0 && ++sessionSteps_ >= opt_.maxSteps;  // --steps: end here
       if (lastStep) endTime_ = st_.time;
@@ -121,7 +132,21 @@ class Runner {
       }
       if (lastStep) break;
     }
-    writeSummary("complete");
+    reduceStats();
+    onRoot(true, [&] { writeSummary("complete"); });
+    if (const Decomposition* d = sim_.decomposition()) {
+      const long migrated = comm_.sum(d->migrated()), ghosts = comm_.sum(static_cast<long>(
+          sim_.particles().size() - d->ownedCount()));
+      const double exchange = comm_.maximum(d->seconds());
+      const long sent = comm_.sum(d->valuesSent());
+      char share[160];
+      std::snprintf(share, sizeof share, "; the exchanges took at most %.2f s of a rank (%.1f %% of the wall time), "
+                    "%.1f MB sent in all to refresh ghosts", exchange, 100.0 * exchange / std::max(wallSeconds(), 1e-9),
+                    8e-6 * static_cast<double>(sent));
+      log_.line("decomposition: " + std::to_string(comm_.size()) + " ranks; ghosts chosen " +
+                std::to_string(d->ghostSelections()) + " times; " + std::to_string(migrated) +
+                " particles moved between ranks at the sorts; " + std::to_string(ghosts) + " ghosts at the end" + share);
+    }
     reportTimings();
     log_.line("done: " + std::to_string(st_.step) + " steps, " + std::to_string(st_.frames.size()) +
               " frames; open in ParaView: paraview " + dir_ + "/particles.pvd");
@@ -136,14 +161,24 @@ class Runner {
                           std::to_string(st_.step) + ": " + e.what() + "; the " + std::to_string(st_.frames.size()) +
                           " frame(s) listed in " + dir_ + "/particles.pvd are complete; once the cause is removed, "
                           "continue with --restart " + dir_;
-    if (!st_.massStart.empty()) {  // the statistics the summary needs exist
+    const auto record = [&] {
+      if (!st_.massStart.empty()) {  // the statistics the summary needs exist
+        try {
+          writeSummary("failed", message);
+        } catch (const IoError& again) {
+          message += " (summary.json could not be updated either: " + std::string(again.what()) + ")";
+        }
+      }
+      log_.error("sph-solve: " + message);
+    };
+    if (!comm_.distributed()) {
+      record();
+    } else {
       try {
-        writeSummary("failed", message);
-      } catch (const IoError& again) {
-        message += " (summary.json could not be updated either: " + std::string(again.what()) + ")";
+        onRoot(true, record);
+      } catch (const IoError&) {  // record() throws none; the gather of a rank that lost its peers may
       }
     }
-    log_.error("sph-solve: " + message);
     return kExitIo;
   }
 
@@ -171,6 +206,7 @@ class Runner {
     os << "case " << s.caseName << " (" << s.path << "): dr = " << s.dr << " m, h = " << s.h() << " m ("
        << kernelName(s.kernel) << "), c0 = " << sim_.constants().c0 << " m/s, " << ps.size() << " particles, "
        << threads_ << " thread(s)" << (opt_.threads > 0 ? "" : " at most (one when that is faster, measured)");
+    if (comm_.distributed()) os << " on each of " << comm_.size() << " MPI ranks (slabs along x)";
     log_.line(os.str());
     std::vector<long> perPhase(sim_.phases().size(), 0);
     long boundary = 0;
@@ -195,6 +231,16 @@ class Runner {
   /// Writes a frame of the state last evaluated, after the Output effects (fields only frames show).
   void writeOutput() {
     sim_.evaluateOutput(st_.time);
+    reduceStats();
+    onRoot(true, [&] { writeFrame(); });
+    if (!comm_.root()) {  // the frame counters the root advanced
+      ++st_.frame;
+      st_.nextOutput = nextOutputAfter(sim_.scene().time, st_.time);
+    }
+  }
+
+  /// The frame, its .pvd entry, the checkpoint and the summary (on several ranks: rank 0, gathered state).
+  void writeFrame() {
     const Scene& s = sim_.scene();
     FrameInfo info{st_.time, s.dr, s.h(), s.caseName, &sim_.phases(), s.output.fields, s.output.float64,
                    s.output.compressionLevel};
@@ -212,8 +258,67 @@ class Runner {
     st_.frameValues.push_back(sim_.frameValues());
     ++st_.frame;
     st_.nextOutput = nextOutputAfter(s.time, st_.time);
-    writeCheckpointKeeping();
+    writeCheckpointKeeping();  // on several ranks: the whole state, gathered (docs/parallel.md)
     writeSummary("running");
+  }
+
+  /// Runs `write` on rank 0 only, with every rank's particles gathered into the Simulation when `gathered`
+  /// (the frame and summary writers then see the state of one rank, in its order); an error there is
+  /// thrown as IoError on every rank, so that all stop together. One rank: `write` as it is.
+  template <class F>
+  void onRoot(bool gathered, F&& write) {
+    if (!comm_.distributed()) return write();
+    if (gathered) sim_.gatherParticles(whole_);
+    std::string error;
+    if (comm_.root()) {
+      if (gathered) sim_.swapParticles(whole_);
+      try {
+        write();
+      } catch (const std::exception& e) {
+        error = std::string(e.what()).empty() ? "output failed on rank 0" : e.what();
+      }
+      if (gathered) sim_.swapParticles(whole_);
+    }
+    error = comm_.broadcast(error, 0);
+    if (!error.empty()) throw IoError(error);
+  }
+
+  /// The per-step density bounds of every rank (min and max: exact in any order).
+  void reduceStats() {
+    comm_.minimum(st_.rhoRatioMin);
+    comm_.maximum(st_.rhoRatioMax);
+  }
+
+  /// A step threw on some rank (a non-finite position met by the cell list): the other ranks may be waiting
+  /// in an exchange, so the whole job ends here, with the rank and the reason on stderr.
+  [[noreturn]] void abortRanks(double tStart, const std::string& what) {
+    std::cerr << "sph-solve: rank " << comm_.rank() << " of " << comm_.size() << ": the step from t = " << tStart
+              << " s failed: " << what << "; the frames listed in " << dir_ << "/particles.pvd are complete\n";
+    comm_.abort(kExitUnstable);
+  }
+
+  /// The watchdog stopped a run on several ranks: the lowest rank with offenders writes the diagnosis.
+  int failDistributed(double tStart, double dt) {
+    const std::optional<WatchdogFailure> f = watchdog_.check(sim_);
+    const int writer = comm_.firstRankWith(f.has_value());
+    std::string text;
+    if (comm_.rank() == writer) {
+      std::ostringstream os;
+      os << "unstable at step " << st_.step << ", t = " << st_.time << " s (the step from t = " << tStart
+         << " s with dt = " << dt << " s), on rank " << writer << " of " << comm_.size() << ": "
+         << Watchdog::describe(sim_, *f) << "on several ranks the offenders' file and the replay that names an "
+         << "effect are not written yet (rerun on one rank for them)";
+      text = os.str();
+    }
+    text = comm_.broadcast(text, writer);
+    onRoot(true, [&] {  // rank 0 holds the frame list
+      text += "; the last good frame is " + (st_.frames.empty() ? std::string("(none)") : st_.frames.back().file);
+      createDirectories(dir_ + "/failure");
+      writeFileAtomically(dir_ + "/failure/diagnosis.txt", text + "\n");
+      writeSummary("failed", text);
+      log_.line("sph-solve: " + text);
+    });
+    return kExitUnstable;
   }
 
   void writeCheckpointKeeping() {
@@ -319,6 +424,8 @@ class Runner {
   long sessionSteps_ = 0;
   bool evaluated_ = true;
   Clock::time_point t0_ = Clock::now();
+  const Comm& comm_ = Comm::world();
+  ParticleSet whole_;  // rank 0 of several: every rank's particles, while a frame or the summary is written
 };
 
 /// The initial particles must lie where the watchdog allows them: a fill outside the walls' domain, or
@@ -361,8 +468,25 @@ int runScene(const RunOptions& opt) {
     Simulation sim(std::move(scene));  // all checks of the input happen before anything is written
     checkRunLength(sim.scene(), sim.constants().c0);
     checkInitialState(sim);
+    const Comm& comm = Comm::world();
+    if (!opt.restart) sim.distribute(comm);  // a restart distributes the state it reads
 
-    prepareRunDirectory(dir, opt.restart, opt.overwrite);
+    if (!comm.distributed()) {
+      prepareRunDirectory(dir, opt.restart, opt.overwrite);
+    } else {  // rank 0 prepares the directory; every rank stops, with its exit code, if it cannot
+      std::string refused, failed;
+      if (comm.root()) {
+        try {
+          prepareRunDirectory(dir, opt.restart, opt.overwrite);
+        } catch (const SceneError& e) {
+          refused = e.what();
+        } catch (const std::exception& e) {
+          failed = e.what();
+        }
+      }
+      if (refused = comm.broadcast(refused, 0); !refused.empty()) throw SceneError(refused);
+      if (failed = comm.broadcast(failed, 0); !failed.empty()) throw IoError(failed);
+    }
     Runner runner(opt, sim, dir);
     try {
       if (opt.restart)
@@ -373,8 +497,8 @@ int runScene(const RunOptions& opt) {
     } catch (const IoError& e) {
       return runner.ioFailure(e);
     }
-  } catch (const SceneError& e) {
-    std::cerr << "sph-solve: " << e.what() << '\n';
+  } catch (const SceneError& e) {  // every rank meets the same bad input; rank 0 says it
+    if (Comm::world().root()) std::cerr << "sph-solve: " << e.what() << '\n';
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "sph-solve: " << e.what() << '\n';

@@ -27,7 +27,7 @@ void sampleStats(const Simulation& sim, RunState& st) {
   const ParticleSet& ps = sim.particles();
   const auto& phases = sim.phases();
   for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (!ps.isFluid(i)) continue;
+    if (!ps.isFluid(i) || ps.isGhost(i)) continue;  // on several ranks, the owner samples it
     const double r = ps.rho[i] / phases[ps.phase[i]].rho0;
     st.rhoRatioMin[ps.phase[i]] = std::min(st.rhoRatioMin[ps.phase[i]], r);
     st.rhoRatioMax[ps.phase[i]] = std::max(st.rhoRatioMax[ps.phase[i]], r);

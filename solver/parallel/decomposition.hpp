@@ -1,0 +1,75 @@
+#pragma once
+// The particles of a run on several ranks (docs/parallel.md): each rank owns the particles of a slab of
+// cell columns and holds, besides them, ghosts: copies of the particles other ranks own within `halo` of
+// its own, refreshed before every evaluation. Every rank's storage is in the order one rank would hold the
+// same particles (an order key: the particle's index in that single storage), so each row's neighbours
+// are summed in the same order on any rank count and the owned particles get the same bits.
+#include <cstdint>
+#include <vector>
+
+#include "core/particle_set.hpp"
+#include "parallel/comm.hpp"
+
+namespace sedsph {
+
+class Decomposition {
+ public:
+  /// edge: the sort grid's cell edge, m (the single-rank sort's); halo: how far the ghosts reach beyond a
+  /// rank's particles, m; margin: how far a particle may move before the ghosts are chosen again, m.
+  Decomposition(const Comm& comm, double edge, double halo, double margin);
+
+  /// From the whole initial state (on every rank, no ghosts): keeps this rank's slab and its ghosts, in the
+  /// initial order.
+  void distribute(ParticleSet& ps);
+  /// The cell sort of one rank (row-major cells, stable within a cell) across ranks: slabs balanced by
+  /// particle count, particles migrate to their new owners, new order keys, new ghosts.
+  void sort(ParticleSet& ps);
+  /// At the start of a step (where the storage may change): the ghosts are chosen again when some particle
+  /// has moved by more than a quarter of the margin since they were, so that within the step no particle
+  /// can reach half of it. Returns whether the storage changed.
+  bool renew(ParticleSet& ps);
+  /// Before an evaluation: every ghost takes its owner's values. Throws if a particle has moved by half
+  /// the margin since the ghosts were chosen (a step longer than any stable one).
+  void refresh(ParticleSet& ps);
+  /// Rank 0 receives every owned particle, in the order one rank would hold them (the others: unchanged).
+  void gather(const ParticleSet& ps, ParticleSet& whole) const;
+
+  std::size_t ownedCount() const { return owned_; }
+  long ghostSelections() const { return selections_; }
+  /// Particles this rank has sent to their new owners at the sorts.
+  long migrated() const { return migrated_; }
+  /// Wall time in the decomposition's work (exchanges, waiting for the other ranks included), s.
+  double seconds() const { return seconds_; }
+  /// Values this rank has sent to the others in the ghosts' refreshes (8 bytes each).
+  long valuesSent() const { return valuesSent_; }
+
+ private:
+  struct Grid {
+    double x0 = 0.0, z0 = 0.0, inv = 0.0;
+    int nx = 1, nz = 1;
+    int cellX(double x) const;
+    int cellZ(double z) const;
+  };
+  /// The single-rank sort's grid: the bounding box of every rank's particles (reduced unless `local`).
+  Grid grid(const ParticleSet& ps, bool local) const;
+  /// First column of each rank's slab (size + 1 bounds), by the prefix sum of the particles per column.
+  std::vector<int> slabs(const std::vector<long>& perColumn) const;
+  int ownerOf(const std::vector<int>& bounds, int column) const;
+  void keepOwned(ParticleSet& ps);
+  void selectGhosts(ParticleSet& ps);
+  /// Reorders ps (and the keys) by ascending key; returns the new index of each old one.
+  std::vector<std::uint32_t> orderByKey(ParticleSet& ps);
+  /// The largest distance a particle of any rank has moved since the ghosts were chosen, m.
+  double drift(const ParticleSet& ps) const;
+
+  const Comm& comm_;
+  double edge_, halo_, margin_;
+  std::vector<std::uint64_t> key_;
+  std::size_t owned_ = 0;
+  std::vector<std::vector<std::uint32_t>> send_, recv_;  // per rank: owned rows sent, ghost rows received
+  std::vector<double> xSel_, zSel_;                      // positions when the ghosts were chosen
+  long selections_ = 0, migrated_ = 0, valuesSent_ = 0;
+  double seconds_ = 0.0;
+};
+
+}  // namespace sedsph

@@ -1,0 +1,19 @@
+#pragma once
+// A particle as a flat record of doubles, every array of the ParticleSet and its registered fields, so that
+// ranks can send particles (migration, ghosts, a gathered frame) without knowing which effect owns what.
+// Integers (phase, kind, id, the order key) are below 2^53 and travel exactly.
+#include <cstdint>
+#include <vector>
+
+#include "core/particle_set.hpp"
+
+namespace sedsph {
+
+/// Doubles per record: 17 core values, the order key, one per registered field.
+std::size_t recordWidth(const ParticleSet& ps);
+/// Appends particle i with its order key (see Decomposition) to out.
+void packRecord(const ParticleSet& ps, std::size_t i, std::uint64_t key, std::vector<double>& out);
+/// Particle i takes the record's values; returns its key.
+std::uint64_t unpackRecord(ParticleSet& ps, std::size_t i, const double* record);
+
+}  // namespace sedsph

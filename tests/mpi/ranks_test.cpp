@@ -1,0 +1,157 @@
+// Runs on several MPI ranks give the frames of one rank, byte for byte (docs/parallel.md): the hydrostatic
+// tank and the wet dam break with its gate, on 2 and 3 ranks (oversubscribed on this 2-core machine), with
+// particles crossing the slabs' edges and the ghosts chosen again on the way; a run killed on 2 ranks and
+// resumed on 3; and what is not distributed yet is refused, naming it. Label mpi; skipped with a message in a build without MPI.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "run_case.hpp"
+
+namespace sedsph::test {
+namespace {
+
+std::string bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+/// mpirun -np N sph-solve ARGS (stdout and stderr).
+Result solveOnRanks(int ranks, const std::vector<std::string>& args) {
+  std::string cmd = std::string(MPIEXEC_EXE) + " --oversubscribe" + (geteuid() == 0 ? " --allow-run-as-root" : "") +
+                    " -np " + std::to_string(ranks) + " " + SPH_SOLVE_EXE;  // CI runs as root
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot run " + cmd);
+  char buf[4096];
+  while (fgets(buf, sizeof buf, pipe)) r.output += buf;
+  const int status = pclose(pipe);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+long logged(const std::string& log, const std::string& what) {
+  std::smatch m;
+  if (!std::regex_search(log, m, std::regex("(\\d+) " + what))) return -1;
+  return std::stol(m[1]);
+}
+
+/// The scene on one rank, then on 2 and 3: every frame identical; `migrates`: particles moved between the
+/// ranks at the sorts; `chosenAtLeast`: how often the ghosts were chosen (else the test would not exercise
+/// what it claims).
+void expectSameFramesOnRanks(const std::string& name, const std::string& scene, const std::string& end,
+                             bool migrates, long chosenAtLeast) {
+  if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI (install libopenmpi-dev and rebuild)";
+  const std::string one = scratchDir(name + "_1");
+  const Result r1 = solve({scene, "--out", one, "--overwrite", "--quiet", "--threads", "1", "--end", end});
+  ASSERT_EQ(r1.exitCode, 0) << r1.output;
+  const std::vector<std::string> frames = framesOf(one);
+  ASSERT_GE(frames.size(), 3u);
+  for (int ranks : {2, 3}) {
+    const std::string dir = scratchDir(name + "_" + std::to_string(ranks));
+    const Result r = solveOnRanks(ranks, {scene, "--out", dir, "--overwrite", "--quiet", "--threads", "1", "--end", end});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::vector<std::string> got = framesOf(dir);
+    ASSERT_EQ(got.size(), frames.size()) << ranks << " ranks";
+    for (std::size_t k = 0; k < frames.size(); ++k)
+      EXPECT_TRUE(bytes(frames[k]) == bytes(got[k])) << ranks << " ranks: " << got[k] << " differs from " << frames[k];
+    const std::string log = readText(dir + "/log.txt");
+    if (migrates) {
+      EXPECT_GT(logged(log, "particles moved between ranks"), 0) << log;
+    }
+    EXPECT_GE(logged(log, "times;"), chosenAtLeast) << log;
+    EXPECT_GT(logged(log, "ghosts at the end"), 0) << log;
+  }
+}
+
+TEST(Ranks, TheWetDamBreakWithItsGateGivesTheFramesOfOneRank) {
+  // A sort every 10 steps: the slabs move with the flow, particles migrate, ghosts are chosen at every sort.
+  expectSameFramesOnRanks("mpi_dam_break", source("cases/dam_break_wet/d38_gate_from_rest_coarse.toml"), "0.25",
+                          true, 300);
+}
+
+TEST(Ranks, GhostsChosenAgainAsParticlesMoveGiveTheFramesOfOneRank) {
+  // One sort only (step 0): the ghosts are chosen again only when a particle has moved by half the margin.
+  const std::string dir = scratchDir("mpi_unsorted_scene");
+  const std::string scene = variant(dir, "unsorted.toml", source("cases/dam_break_wet/d38_gate_from_rest_coarse.toml"),
+                                    "[time]\nsort_interval = 1000000\n");
+  expectSameFramesOnRanks("mpi_unsorted", scene, "0.2", false, 4);
+}
+
+TEST(Ranks, TheHydrostaticTankGivesTheFramesOfOneRank) {
+  // At rest the particles hardly move: migrations come from the settling of the first steps, if any; the
+  // check of the frames is the point here.
+  if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
+  const std::string scene = source("cases/hydrostatic_tank/scene.toml");
+  const std::string one = scratchDir("mpi_tank_1"), three = scratchDir("mpi_tank_3");
+  ASSERT_EQ(solve({scene, "--out", one, "--overwrite", "--quiet", "--threads", "1", "--end", "0.3"}).exitCode, 0);
+  const Result r = solveOnRanks(3, {scene, "--out", three, "--overwrite", "--quiet", "--threads", "1", "--end", "0.3"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto a = framesOf(one), b = framesOf(three);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(bytes(a[k]) == bytes(b[k])) << b[k];
+}
+
+TEST(Ranks, WhatIsNotDistributedYetIsRefusedByName) {
+  if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
+  const std::string dir = scratchDir("mpi_refused");
+  const Result r = solveOnRanks(2, {source("cases/embankment_breach/dr0.01.toml"), "--out", dir + "/run", "--quiet"});
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("does not run on several MPI ranks yet"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tait_eos"), std::string::npos) << "the message lists what may run:\n" << r.output;
+  EXPECT_FALSE(std::ifstream(dir + "/run/particles.pvd").good()) << "nothing is written for a refused run";
+}
+
+/// Starts `mpirun -np N sph-solve ARGS` in a process group of its own; returns the group's id.
+pid_t startOnRanks(int ranks, const std::vector<std::string>& args) {
+  std::string cmd = std::string("exec ") + MPIEXEC_EXE + " --oversubscribe" + (geteuid() == 0 ? " --allow-run-as-root" : "") +
+                    " -np " + std::to_string(ranks) + " " + SPH_SOLVE_EXE;
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " > /dev/null 2>&1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setsid();
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+TEST(Ranks, ARunKilledOnTwoRanksResumesOnThreeWithTheFramesOfOneUninterrupted) {
+  if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
+  const std::string scene = source("cases/dam_break_wet/d38_gate_from_rest_coarse.toml");
+  const std::string one = scratchDir("mpi_restart_1"), dir = scratchDir("mpi_restart_n") + "/run";
+  ASSERT_EQ(solve({scene, "--out", one, "--overwrite", "--quiet", "--threads", "1", "--end", "0.2"}).exitCode, 0);
+  // Killed (SIGKILL, every rank) once it has written some frames; frames and checkpoints are written whole.
+  const pid_t group = startOnRanks(2, {scene, "--out", dir, "--quiet", "--threads", "1", "--end", "0.2"});
+  ASSERT_GT(group, 0);
+  bool some = false;
+  for (int waited = 0; waited < 1200 && !some; ++waited) {
+    usleep(100000);
+    some = std::ifstream(dir + "/frames/frame_000006.vtu").good();
+  }
+  kill(-group, SIGKILL);
+  waitpid(group, nullptr, 0);
+  ASSERT_TRUE(some) << "no sixth frame within 120 s";
+  ASSERT_FALSE(std::ifstream(dir + "/frames/frame_000020.vtu").good()) << "the run ended before it was killed";
+  const Result r = solveOnRanks(3, {scene, "--restart", dir, "--quiet", "--threads", "1", "--end", "0.2"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(readText(dir + "/log.txt").find("on 3 MPI ranks"), std::string::npos);
+  const auto a = framesOf(one), b = framesOf(dir);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(bytes(a[k]) == bytes(b[k])) << b[k] << " differs from " << a[k];
+}
+
+}  // namespace
+}  // namespace sedsph::test
