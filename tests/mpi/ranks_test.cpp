@@ -1,7 +1,8 @@
 // Runs on several MPI ranks give the frames of one rank, byte for byte (docs/parallel.md): the hydrostatic
 // tank and the wet dam break with its gate, on 2 and 3 ranks (oversubscribed on this 2-core machine), with
 // particles crossing the slabs' edges and the ghosts chosen again on the way; a run killed on 2 ranks and
-// resumed on 3; and what is not distributed yet is refused, naming it. Label mpi; skipped with a message in a build without MPI.
+// resumed on 3; an unstable run stopped on every rank with one diagnosis; and what is not distributed yet is
+// refused, naming it. Label mpi; skipped with a message in a build without MPI.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -111,6 +112,32 @@ TEST(Ranks, WhatIsNotDistributedYetIsRefusedByName) {
   EXPECT_NE(r.output.find("does not run on several MPI ranks yet"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("tait_eos"), std::string::npos) << "the message lists what may run:\n" << r.output;
   EXPECT_FALSE(std::ifstream(dir + "/run/particles.pvd").good()) << "nothing is written for a refused run";
+}
+
+std::string failedStep(const std::string& text) {
+  std::smatch m;
+  return std::regex_search(text, m, std::regex("unstable at step (\\d+)")) ? m[1].str() : "";
+}
+
+TEST(Ranks, AnUnstableRunStopsEveryRankWithOneDiagnosisNamingTheRank) {
+  // tests/cases/watchdog_test.cpp's scene: c0 = 1 m/s for a 2 m column, the density leaves its bound.
+  if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
+  const std::string dir = scratchDir("mpi_watchdog");
+  const std::string scene = variant(dir, "bad_c0.toml", source("cases/dam_break_dry/scene.toml"),
+                                    "[resolution]\ndr = 0.05\n[eos]\nc0 = 1.0\n[time]\nend = 2.0\noutput_interval = 0.05\n");
+  const Result one = solve({scene, "--out", dir + "/one", "--threads", "1", "--quiet"});
+  ASSERT_EQ(one.exitCode, 3) << one.output;
+  const Result two = solveOnRanks(2, {scene, "--out", dir + "/two", "--threads", "1", "--quiet"});
+  ASSERT_EQ(two.exitCode, 3) << two.output;
+  const std::string diagnosis = readText(dir + "/two/failure/diagnosis.txt");
+  EXPECT_NE(diagnosis.find("density outside the phase's bound"), std::string::npos) << diagnosis;
+  EXPECT_NE(diagnosis.find(" of 2: "), std::string::npos) << "the diagnosis names the rank:\n" << diagnosis;
+  EXPECT_EQ(failedStep(diagnosis), failedStep(readText(dir + "/one/failure/diagnosis.txt")))
+      << "the same step fails on one rank and on two";
+  EXPECT_NE(readText(dir + "/two/summary.json").find("\"status\": \"failed\""), std::string::npos);
+  const auto a = framesOf(dir + "/one"), b = framesOf(dir + "/two");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(bytes(a[k]) == bytes(b[k])) << b[k];
 }
 
 /// Starts `mpirun -np N sph-solve ARGS` in a process group of its own; returns the group's id.
