@@ -64,7 +64,9 @@ else()
   target_compile_definitions(mpi_tests PRIVATE kMpiBuilt=false MPIEXEC_EXE="mpirun" SPH_SOLVE_EXE="$<TARGET_FILE:sph-solve>")
 endif()
 add_dependencies(mpi_tests sph-solve)
-gtest_discover_tests(mpi_tests PROPERTIES LABELS mpi ENVIRONMENT OMP_WAIT_POLICY=PASSIVE DISCOVERY_TIMEOUT 60)
+# A rank that waits forever for another would hang the suite: each test has 10 minutes (it takes 1-2).
+gtest_discover_tests(mpi_tests PROPERTIES LABELS mpi ENVIRONMENT OMP_WAIT_POLICY=PASSIVE TIMEOUT 600
+                     DISCOVERY_TIMEOUT 60)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/extract/CMakeLists.txt)
   add_subdirectory(extract)

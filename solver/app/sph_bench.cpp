@@ -27,6 +27,7 @@
 #include <sstream>
 
 #include "engine/simulation.hpp"
+#include "parallel/comm.hpp"
 #include "scene/size_estimate.hpp"
 #include "integrate/predictor_corrector.hpp"
 #include "run/checkpoint.hpp"
@@ -84,6 +85,9 @@ Figures measure(const std::string& scenePath, const std::string& label, int thre
     t = st.time;
     step = st.step;
   }
+  const sedsph::Comm& comm = sedsph::Comm::world();
+  sim.distribute(comm);  // under mpirun: each rank its slab (docs/parallel.md)
+  const sedsph::Decomposition* slabs = sim.decomposition();
   sedsph::ThreadChoice choice(most, threads > 0);
   auto advance = [&](int n) {
     for (int k = 0; k < n; ++k, ++step) {
@@ -97,8 +101,12 @@ Figures measure(const std::string& scenePath, const std::string& label, int thre
   const long oneBefore = choice.stepsOnOne();
   const auto before = sim.timings();
   const double nbBefore = sim.neighbourSeconds();
+  const long sentBefore = slabs ? slabs->valuesSent() : 0;
+  const double exchangeBefore = slabs ? slabs->seconds() : 0.0;
+  comm.barrier();
   const auto t0 = std::chrono::steady_clock::now();
   advance(steps);
+  comm.barrier();
   Figures f;
   f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   f.neighbourSeconds = sim.neighbourSeconds() - nbBefore;
@@ -107,11 +115,27 @@ Figures measure(const std::string& scenePath, const std::string& label, int thre
   f.pairs = static_cast<double>(sim.neighbours().pairs);
   const std::string count = threads > 0 ? std::to_string(threads)
                                          : "auto (" + std::to_string(choice.stepsOnOne() - oneBefore) + " steps on 1)";
-  std::printf("%-40s threads %s: %zu particles, %d steps from t = %.4g s, %.3f s wall, %.3g particle-steps/s, "
+  const std::size_t owned = slabs ? slabs->ownedCount() : sim.particles().size();
+  const auto particles = static_cast<std::size_t>(comm.sum(static_cast<long>(owned)));
+  f.pairs = static_cast<double>(comm.sum(static_cast<long>(f.pairs)));  // ghosts' rows included
+  std::printf("%-40s threads %s%s: %zu particles, %d steps from t = %.4g s, %.3f s wall, %.3g particle-steps/s, "
               "%.3g pairs/s\n",
-              label.c_str(), count.c_str(), sim.particles().size(), steps, tMeasured, f.seconds,
-              static_cast<double>(sim.particles().size()) * steps / f.seconds,
+              label.c_str(), count.c_str(), comm.distributed() ? (" x " + std::to_string(comm.size()) + " ranks").c_str() : "",
+              particles, steps, tMeasured, f.seconds, static_cast<double>(particles) * steps / f.seconds,
               2.0 * f.pairs * steps / f.seconds);  // two evaluations per step
+  if (slabs) {  // per rank: its ghosts, what it sent a step to refresh them, its time in the exchanges
+    const std::vector<long> ghosts = comm.allGather(static_cast<long>(sim.particles().size() - owned));
+    const std::vector<long> sent = comm.allGather((slabs->valuesSent() - sentBefore) / steps);
+    const std::vector<double> share = comm.allGather((slabs->seconds() - exchangeBefore) / f.seconds);
+    for (int r = 0; r < comm.size(); ++r) {
+      const auto k = static_cast<std::size_t>(r);
+      std::printf("    rank %d: %ld ghosts (%.1f %% of its own), %.1f kB sent a step, exchanges and waiting %.1f %% "
+                  "of the wall time\n", r, ghosts[k], 100.0 * static_cast<double>(ghosts[k]) /
+                  std::max(1.0, static_cast<double>(particles) / comm.size()), 8e-3 * static_cast<double>(sent[k]),
+                  100.0 * share[k]);
+    }
+  }
+  if (slabs && !comm.root()) return f;  // rank 0 prints the shares of its own work
   double accounted = f.neighbourSeconds;
   for (const auto& e : f.effects) accounted += e.seconds;
   std::printf("    %-22s %5.1f %%\n", "neighbour search", 100.0 * f.neighbourSeconds / f.seconds);
@@ -178,6 +202,9 @@ int main(int argc, char** argv) {
   app.add_option("--from", from,
                  "start from the newest checkpoint of this run directory of the scene (as sph-solve --restart): "
                  "the step of the flow under way, not of the scene at rest");
+  sedsph::MpiSession mpi(argc, argv);  // mpirun -np N sph-bench --threads 1 SCENE: the step on N ranks
+  if (!mpi.ok()) return 2;
+  if (!sedsph::Comm::world().root()) std::freopen("/dev/null", "w", stdout);  // rank 0 prints
   CLI11_PARSE(app, argc, argv);
   if (!from.empty() && (scenes.size() != 1 || scale || perEffect)) {
     std::fprintf(stderr, "sph-bench: --from takes one scene, the one its run directory ran (and neither --scaling "
