@@ -86,11 +86,11 @@ std::string Comm::broadcast(const std::string& s, int from) const {
   MPI_Bcast(out.data(), static_cast<int>(length), MPI_CHAR, from, MPI_COMM_WORLD);
   return out;
 }
-std::vector<std::vector<double>> Comm::exchange(const std::vector<std::vector<double>>& sendTo) const {
-  std::vector<std::vector<double>> received(static_cast<std::size_t>(size_));
+void Comm::exchange(const std::vector<std::vector<double>>& sendTo, std::vector<std::vector<double>>& received) const {
+  received.resize(static_cast<std::size_t>(size_));
   if (!distributed()) {
     received[0] = sendTo[0];
-    return received;
+    return;
   }
   std::vector<long> sendCount(static_cast<std::size_t>(size_)), recvCount(sendCount.size());
   for (int q = 0; q < size_; ++q) sendCount[static_cast<std::size_t>(q)] = static_cast<long>(sendTo[static_cast<std::size_t>(q)].size());
@@ -114,7 +114,6 @@ std::vector<std::vector<double>> Comm::exchange(const std::vector<std::vector<do
   }
   received[static_cast<std::size_t>(rank_)] = sendTo[static_cast<std::size_t>(rank_)];
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
-  return received;
 }
 std::vector<std::vector<double>> Comm::gather(const std::vector<double>& mine) const {
   std::vector<std::vector<double>> out;
@@ -177,7 +176,9 @@ int Comm::firstRankWith(bool v) const { return v ? 0 : -1; }
 std::vector<long> Comm::allGather(long mine) const { return {mine}; }
 std::vector<double> Comm::allGather(double mine) const { return {mine}; }
 std::string Comm::broadcast(const std::string& s, int) const { return s; }
-std::vector<std::vector<double>> Comm::exchange(const std::vector<std::vector<double>>& sendTo) const { return sendTo; }
+void Comm::exchange(const std::vector<std::vector<double>>& sendTo, std::vector<std::vector<double>>& received) const {
+  received = sendTo;
+}
 std::vector<std::vector<double>> Comm::gather(const std::vector<double>& mine) const { return {mine}; }
 void Comm::barrier() const {}
 void Comm::abort(int code) const { std::exit(code); }

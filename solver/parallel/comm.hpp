@@ -33,8 +33,14 @@ class Comm {
   std::vector<double> allGather(double mine) const;
   /// Rank `from`'s string, on every rank.
   std::string broadcast(const std::string& s, int from) const;
-  /// Sends sendTo[q] to rank q (every rank calls it with size() entries); returns what each rank sent here.
-  std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& sendTo) const;
+  /// Sends sendTo[q] to rank q (every rank calls it with size() entries); received[q] is what rank q sent
+  /// here (its storage is reused from call to call: a refresh every evaluation allocates nothing).
+  void exchange(const std::vector<std::vector<double>>& sendTo, std::vector<std::vector<double>>& received) const;
+  std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& sendTo) const {
+    std::vector<std::vector<double>> received;
+    exchange(sendTo, received);
+    return received;
+  }
   /// Rank 0 receives every rank's buffer in rank order (its own first); the others get an empty list.
   std::vector<std::vector<double>> gather(const std::vector<double>& mine) const;
   void barrier() const;

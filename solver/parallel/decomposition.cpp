@@ -240,11 +240,14 @@ void Decomposition::refresh(ParticleSet& ps) {
   if (const double d = drift(ps); d > 0.5 * margin_)
     throw std::runtime_error("decomposition: a particle moved by " + std::to_string(d) + " m within a step, more than "
                              "the ghosts' margin allows (" + std::to_string(0.25 * margin_) + " m)");
-  std::vector<std::vector<double>> out(send_.size());
-  for (std::size_t q = 0; q < send_.size(); ++q)
-    for (std::uint32_t i : send_[q]) packRecord(ps, i, key_[i], out[q]);
-  for (const auto& buf : out) valuesSent_ += static_cast<long>(buf.size());
-  const auto in = comm_.exchange(out);
+  out_.resize(send_.size());
+  for (std::size_t q = 0; q < send_.size(); ++q) {
+    out_[q].clear();  // the capacity stays
+    for (std::uint32_t i : send_[q]) packRecord(ps, i, key_[i], out_[q]);
+    valuesSent_ += static_cast<long>(out_[q].size());
+  }
+  comm_.exchange(out_, in_);
+  const auto& in = in_;
   const std::size_t width = recordWidth(ps);
   for (std::size_t q = 0; q < recv_.size(); ++q) {
     if (static_cast<int>(q) == comm_.rank()) continue;

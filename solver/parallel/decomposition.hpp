@@ -68,6 +68,7 @@ class Decomposition {
   std::size_t owned_ = 0;
   std::vector<std::vector<std::uint32_t>> send_, recv_;  // per rank: owned rows sent, ghost rows received
   std::vector<double> xSel_, zSel_;                      // positions when the ghosts were chosen
+  std::vector<std::vector<double>> out_, in_;            // the refreshes' messages, reused
   long selections_ = 0, migrated_ = 0, valuesSent_ = 0;
   double seconds_ = 0.0;
 };
