@@ -8,10 +8,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
 
 #include "run_case.hpp"
@@ -19,27 +17,12 @@
 namespace sedsph::test {
 namespace {
 
-std::string bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
 /// mpirun -np N sph-solve ARGS (stdout and stderr).
 Result solveOnRanks(int ranks, const std::vector<std::string>& args) {
   std::string cmd = std::string(MPIEXEC_EXE) + " --oversubscribe" + (geteuid() == 0 ? " --allow-run-as-root" : "") +
                     " -np " + std::to_string(ranks) + " " + SPH_SOLVE_EXE;  // CI runs as root
   for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " 2>&1";
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) throw std::runtime_error("cannot run " + cmd);
-  char buf[4096];
-  while (fgets(buf, sizeof buf, pipe)) r.output += buf;
-  const int status = pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return runCommand(cmd);
 }
 
 long logged(const std::string& log, const std::string& what) {
@@ -66,7 +49,7 @@ void expectSameFramesOnRanks(const std::string& name, const std::string& scene, 
     const std::vector<std::string> got = framesOf(dir);
     ASSERT_EQ(got.size(), frames.size()) << ranks << " ranks";
     for (std::size_t k = 0; k < frames.size(); ++k)
-      EXPECT_TRUE(bytes(frames[k]) == bytes(got[k])) << ranks << " ranks: " << got[k] << " differs from " << frames[k];
+      EXPECT_TRUE(readText(frames[k]) == readText(got[k])) << ranks << " ranks: " << got[k] << " differs from " << frames[k];
     const std::string log = readText(dir + "/log.txt");
     if (migrates) {
       EXPECT_GT(logged(log, "particles moved between ranks"), 0) << log;
@@ -101,7 +84,7 @@ TEST(Ranks, TheHydrostaticTankGivesTheFramesOfOneRank) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const auto a = framesOf(one), b = framesOf(three);
   ASSERT_EQ(a.size(), b.size());
-  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(bytes(a[k]) == bytes(b[k])) << b[k];
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(readText(a[k]) == readText(b[k])) << b[k];
 }
 
 TEST(Ranks, WhatIsNotDistributedYetIsRefusedByName) {
@@ -137,7 +120,7 @@ TEST(Ranks, AnUnstableRunStopsEveryRankWithOneDiagnosisNamingTheRank) {
   EXPECT_NE(readText(dir + "/two/summary.json").find("\"status\": \"failed\""), std::string::npos);
   const auto a = framesOf(dir + "/one"), b = framesOf(dir + "/two");
   ASSERT_EQ(a.size(), b.size());
-  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(bytes(a[k]) == bytes(b[k])) << b[k];
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(readText(a[k]) == readText(b[k])) << b[k];
 }
 
 /// Starts `mpirun -np N sph-solve ARGS` in a process group of its own; returns the group's id.
@@ -177,7 +160,7 @@ TEST(Ranks, ARunKilledOnTwoRanksResumesOnThreeWithTheFramesOfOneUninterrupted) {
   EXPECT_NE(readText(dir + "/log.txt").find("on 3 MPI ranks"), std::string::npos);
   const auto a = framesOf(one), b = framesOf(dir);
   ASSERT_EQ(a.size(), b.size());
-  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(bytes(a[k]) == bytes(b[k])) << b[k] << " differs from " << a[k];
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(readText(a[k]) == readText(b[k])) << b[k] << " differs from " << a[k];
 }
 
 }  // namespace

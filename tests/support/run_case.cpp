@@ -50,7 +50,11 @@ std::string variant(const std::string& dir, const std::string& name, const std::
 Result solve(const std::vector<std::string>& args) {
   std::string cmd = std::string(SPH_SOLVE_EXE);
   for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " 2>&1";
+  return runCommand(cmd);
+}
+
+Result runCommand(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) throw std::runtime_error("cannot run " + cmd);

@@ -20,6 +20,8 @@ struct Result {
   int exitCode = -1;
   std::string output;  // stdout and stderr
 };
+/// Runs a shell command; its stdout and stderr, and its exit code.
+Result runCommand(const std::string& command);
 /// Runs the sph-solve executable with these arguments (quiet unless `verbose`).
 Result solve(const std::vector<std::string>& args);
 /// Runs sph-solve with no file larger than `maxFileBytes` (RLIMIT_FSIZE, SIGXFSZ ignored): writes past the
