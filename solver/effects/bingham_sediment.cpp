@@ -53,7 +53,7 @@ class BinghamSediment final : public Effect {
 
   void apply(StepContext& ctx) override {
     ParticleSet& ps = ctx.ps;
-    columns_.update(ps, ctx.nb, ctx.phases);
+    columns_.update(ps, ctx.nb, ctx.phases, ctx.ranks());
     const VelocityGradient& g = ctx.velocityGradient();
     std::vector<double>& sII = *ps.extra.find("sqrt_II_E");
     std::vector<double>& tau = *ps.extra.find("tau_y");
@@ -83,21 +83,27 @@ class BinghamSediment final : public Effect {
       // Eq 11 is at least (alpha + 1) mu0 under the switch: a grain there carries that value.
       ps.mu[i] = underSwitch ? (ph.alpha + 1.0) * ph.mu0 : ph.mu0 + (ty > 0.0 ? ty / (2.0 * s) : 0.0);
     }
+    long detached = 0;
+#pragma omp parallel for schedule(static) reduction(+ : detached)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (ps.isFluid(k) && !ps.isGhost(k) && phases_[ps.phase[k]].active && !columns_.supported[k]) ++detached;
+    }
+    const Decomposition* d = ctx.ranks().decomposition();
+    detached_ = d ? d->comm().sum(detached) : detached;
   }
 
   /// Grains of the listed phases off the bed (not resting on a chain of grains down to a wall), as of the
   /// last evaluation.
-  void frameValues(const ParticleSet& ps, std::vector<std::pair<std::string, double>>& out) const override {
-    long detached = 0;
-    for (std::size_t i = 0; i < ps.size() && i < columns_.supported.size(); ++i)
-      if (ps.isFluid(i) && phases_[ps.phase[i]].active && !columns_.supported[i]) ++detached;
-    out.emplace_back("detached_grains", static_cast<double>(detached));
+  void frameValues(const ParticleSet&, std::vector<std::pair<std::string, double>>& out) const override {
+    out.emplace_back("detached_grains", static_cast<double>(detached_));
   }
 
  private:
   std::vector<BinghamPhase> phases_;  // by phase index
   SedimentColumns columns_;
   std::uint8_t belowYield_;  // the rigid state below the switch (rigid::kFree: bi-viscosity)
+  long detached_ = 0;        // of every rank, as of the last evaluation
 };
 
 }  // namespace

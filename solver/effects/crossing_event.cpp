@@ -41,15 +41,17 @@ class CrossingEvent final : public Effect {
     if (time_ >= 0.0) return;
     if (q_.minimum > 0.0) return discharge(ctx);
     const ParticleSet& ps = ctx.ps;
-    double area = 0.0;  // m^2
+    std::vector<Ranks::Keyed> past;
     for (std::size_t i = 0; i < ps.size(); ++i)
-      if (watched(ps, i) && ps.x[i] >= x_) {
-        area += ps.m[i] / ps.rho[i];
-        if (area >= minArea_) {
-          time_ = ctx.t;
-          return;
-        }
+      if (watched(ps, i) && ps.x[i] >= x_) past.push_back({ctx.ranks().key(i), ps.m[i] / ps.rho[i], 0.0});
+    double area = 0.0;  // m^2, summed in the order of one rank's storage
+    for (const auto& e : ctx.ranks().inKeyOrder(past)) {
+      area += e.a;
+      if (area >= minArea_) {
+        time_ = ctx.t;
+        return;
       }
+    }
   }
 
   // The running mean is saved only with the discharge rule: checkpoints of the area rule keep their layout.
@@ -68,17 +70,19 @@ class CrossingEvent final : public Effect {
  private:
   /// A fluid particle of the watched phase above z_min.
   bool watched(const ParticleSet& ps, std::size_t i) const {
-    return ps.isFluid(i) && ps.phase[i] == phase_ && ps.z[i] >= zMin_;
+    return ps.isFluid(i) && !ps.isGhost(i) && ps.phase[i] == phase_ && ps.z[i] >= zMin_;
   }
 
   /// The band's discharge, sum(u_x m / rho) / (x - from), into a running mean that relaxes over the
   /// averaging time (weight 1 - exp(-dt / T): the same mean for steps of any length).
   void discharge(const StepContext& ctx) {
     const ParticleSet& ps = ctx.ps;
-    double flux = 0.0;  // m^3/s per unit width, over the band
+    std::vector<Ranks::Keyed> band;
     for (std::size_t i = 0; i < ps.size(); ++i)
       if (watched(ps, i) && ps.x[i] >= q_.from && ps.x[i] < x_)
-        flux += ps.vx[i] * ps.m[i] / ps.rho[i];
+        band.push_back({ctx.ranks().key(i), ps.vx[i] * ps.m[i] / ps.rho[i], 0.0});
+    double flux = 0.0;  // m^3/s per unit width, over the band, in the order of one rank's storage
+    for (const auto& e : ctx.ranks().inKeyOrder(band)) flux += e.a;
     mean_ += (flux / (x_ - q_.from) - mean_) * -std::expm1(-ctx.dt / q_.averaging);
     if (mean_ >= q_.minimum) time_ = ctx.t;
   }

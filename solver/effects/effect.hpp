@@ -14,6 +14,7 @@
 #include "core/neighbours.hpp"
 #include "core/particle_set.hpp"
 #include "core/phase.hpp"
+#include "parallel/ranks.hpp"
 
 namespace sedsph {
 
@@ -39,9 +40,15 @@ struct StepContext {
   double t;   // time of the state being evaluated, s
   double dt;  // the step being taken, s (0 before the first step is chosen)
   LazyVelocityGradient* gradient = nullptr;
+  const Ranks* ranksOrNull = nullptr;  // on several ranks, the Simulation's
 
   /// The SPH velocity gradient of this evaluation (computed on first use).
   const VelocityGradient& velocityGradient() { return gradient->get(ps, nb); }
+  /// The run's ranks (one rank when none was given).
+  const Ranks& ranks() const {
+    static const Ranks kOne;
+    return ranksOrNull ? *ranksOrNull : kOne;
+  }
 };
 
 struct TimeStepLimit {

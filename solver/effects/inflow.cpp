@@ -48,14 +48,18 @@ class Inflow final : public Effect {
   void apply(StepContext& ctx) override {
     ParticleSet& ps = ctx.ps;
     const bool flowing = ctx.t >= c_.start;
+    entered_.clear();
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (ps.kind[i] != Kind::Buffer || ps.phase[i] != c_.phase) continue;
       ps.vx[i] = flowing ? velocity_ : 0.0;
       if (ps.x[i] >= c_.xIn) {
         ps.kind[i] = Kind::Fluid;
-        massIn_ += ps.m[i];
+        if (!ps.isGhost(i)) entered_.push_back({ctx.ranks().key(i), ps.m[i], 0.0});
       }
     }
+    // The same sum on every rank, in the order of one rank's storage.
+    for (const auto& e : ctx.ranks().inKeyOrder(entered_)) massIn_ += e.a;
+    // Every rank adds the columns (the same ids on every rank); the one whose slab holds them keeps them.
     if (!flowing) return;
     upstream_ += velocity_ * ctx.dt;
     while (upstream_ > c_.xIn - (c_.layers - 1.5) * ctx.run.dr) {
@@ -96,6 +100,7 @@ class Inflow final : public Effect {
   double velocity_ = 0.0;   // m/s
   double upstream_ = 0.0;   // m, x of the most upstream buffer column
   double massIn_ = 0.0;     // kg per m of width
+  std::vector<Ranks::Keyed> entered_;  // this step's buffer particles that became fluid: key, mass
 };
 
 }  // namespace

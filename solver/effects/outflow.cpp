@@ -24,14 +24,15 @@ class Outflow final : public Effect {
   void apply(StepContext& ctx) override {
     ParticleSet& ps = ctx.ps;
     remove_.assign(ps.size(), 0);
-    bool any = false;
+    gone_.clear();
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (!ps.isFluid(i) || (ps.x[i] <= xOut_ && ps.z[i] >= zBelow_)) continue;
+      if (!ps.isFluid(i) || ps.isGhost(i) || (ps.x[i] <= xOut_ && ps.z[i] >= zBelow_)) continue;
       remove_[i] = 1;
-      massOut_[ps.phase[i]] += ps.m[i];
-      any = true;
+      gone_.push_back({ctx.ranks().key(i), ps.m[i], static_cast<double>(ps.phase[i])});
     }
-    if (any) ps.removeIf(remove_);
+    // Per phase, the same sum on every rank, in the order of one rank's storage.
+    for (const auto& g : ctx.ranks().inKeyOrder(gone_)) massOut_[static_cast<std::size_t>(g.b)] += g.a;
+    ctx.ranks().removeIf(ps, remove_, !gone_.empty());
   }
 
   void save(std::ostream& os) const override {
@@ -50,6 +51,7 @@ class Outflow final : public Effect {
   std::vector<std::string> names_;
   std::vector<double> massOut_;  // kg per m of width, per phase
   std::vector<std::uint8_t> remove_;
+  std::vector<Ranks::Keyed> gone_;  // this step's: key, mass, phase
 };
 
 }  // namespace

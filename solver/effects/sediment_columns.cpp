@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 #include <omp.h>
 
@@ -47,7 +50,8 @@ std::size_t SedimentColumns::columnOf(double x, double z) const {
   return c >= 0.0 && c < static_cast<double>(columns_) ? static_cast<std::size_t>(c) : columns_;
 }
 
-void SedimentColumns::update(const ParticleSet& ps, const Neighbours& nb, const PhaseTable& phases) {
+void SedimentColumns::update(const ParticleSet& ps, const Neighbours& nb, const PhaseTable& phases, const Ranks& ranks) {
+  Decomposition* const d = ranks.decomposition();
   const std::size_t size = ps.size();
   for (auto* v : {&pw, &sigmaV, &tanSlope}) v->resize(size);
   supported.resize(size);
@@ -58,14 +62,15 @@ void SedimentColumns::update(const ParticleSet& ps, const Neighbours& nb, const 
     pw[i] = sigmaV[i] = tanSlope[i] = 0.0;
     supported[i] = 0;
   }
-  sortColumns(ps);
-  findSupport(ps, nb);
+  sortColumns(ps, d);
+  findSupport(ps, nb, d);
   surface_.assign(columns_, 0.0);
   state_.assign(columns_, kNoGround);
   const auto nc = static_cast<std::ptrdiff_t>(columns_);
   // Dynamic: the columns through the embankment hold many grains, those of the channel beyond it few.
 #pragma omp parallel for schedule(dynamic, kColumnsPerChunk)
   for (std::ptrdiff_t c = 0; c < nc; ++c) scanColumn(ps, phases, static_cast<std::size_t>(c));
+  if (d) shareSurfaces(*d);
   // A column that disorder left without a grain on top, between two higher ones, takes the lower of them.
   std::vector<double> filled = surface_;
   for (long c = 0; c < static_cast<long>(columns_); ++c) {
@@ -75,7 +80,7 @@ void SedimentColumns::update(const ParticleSet& ps, const Neighbours& nb, const 
       filled[c] = std::max(surface_[c], std::min(surface_[l], surface_[r]));
   }
   surface_.swap(filled);
-  findReach();
+  findReach(d);
   const double rhoW = cfg_.water < 0 ? 0.0 : phases[static_cast<std::size_t>(cfg_.water)].rho0;
   // Dynamic: a grain's slope window grows with its depth, and the particles are stored by rows of cells
   // upwards, so the deep grains all lie in the first part of the range (halves by index: 4.3 % of a
@@ -90,20 +95,22 @@ void SedimentColumns::update(const ParticleSet& ps, const Neighbours& nb, const 
   }
 }
 
-void SedimentColumns::sortColumns(const ParticleSet& ps) {
+void SedimentColumns::sortColumns(const ParticleSet& ps, Decomposition* ranks) {
   const std::size_t size = ps.size();
   if (cfg_.periodic.active()) {
     columns_ = static_cast<std::size_t>(std::llround(cfg_.periodic.length / cfg_.dr));
   } else {
     // Columns span the walls (the domain; a particle beyond them is off any bed), or every particle when
-    // the scene has no wall.
-    const bool walls = std::any_of(ps.kind.begin(), ps.kind.end(), [](Kind kind) { return kind != Kind::Fluid; });
+    // the scene has no wall; on several ranks, those of every rank.
+    bool walls = std::any_of(ps.kind.begin(), ps.kind.end(), [](Kind kind) { return kind != Kind::Fluid; });
+    if (ranks) walls = ranks->comm().any(walls);
     double lo = 1e300, hi = -1e300;
     const auto n = static_cast<std::ptrdiff_t>(size);
 #pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi)
     for (std::ptrdiff_t i = 0; i < n; ++i)
       if ((ps.isBoundary(static_cast<std::size_t>(i)) || !walls) && std::isfinite(ps.x[i]))
         lo = std::min(lo, ps.x[i]), hi = std::max(hi, ps.x[i]);
+    if (ranks) lo = ranks->comm().minimum(lo), hi = ranks->comm().maximum(hi);
     firstColumn_ = lo <= hi ? static_cast<long>(std::floor(lo / cfg_.dr)) : 0;
     columns_ = lo <= hi ? static_cast<std::size_t>(static_cast<long>(std::floor(hi / cfg_.dr)) - firstColumn_ + 1) : 0;
   }
@@ -120,7 +127,7 @@ void SedimentColumns::sortColumns(const ParticleSet& ps) {
     byColumn_[fill_[column_[i]]++] = {ps.z[i], ps.id[i], static_cast<std::uint32_t>(i)};
 }
 
-void SedimentColumns::findSupport(const ParticleSet& ps, const Neighbours& nb) {
+void SedimentColumns::findSupport(const ParticleSet& ps, const Neighbours& nb, Decomposition* ranks) {
   // Bottom up, so that every grain below one has been decided before it: sorted by (z, id), first into
   // layers dr thick (a counting sort), then each layer on its own, in parallel (the same order).
   grains_.clear();
@@ -174,11 +181,39 @@ void SedimentColumns::findSupport(const ParticleSet& ps, const Neighbours& nb) {
 #pragma omp parallel for schedule(static, 1) num_threads(strips)
     for (int strip = 0; strip < strips; ++strip)
       for (const Entry& e : byHeight_)
-        if (stripOf_[e.i] == strip && restsOnSupport(e.i, strip)) supported[e.i] = 1;
+        if (stripOf_[e.i] == strip && !ps.isGhost(e.i) && restsOnSupport(e.i, strip)) supported[e.i] = 1;
   }
-  // On one strip, this is the whole pass.
-  for (const Entry& e : byHeight_)
-    if (!supported[e.i] && restsOnSupport(e.i, -1)) supported[e.i] = 1;
+  // On one strip, this is the whole pass. On several ranks a rank marks its own grains only, the ghosts take
+  // their owners' marks, and the sweep is made again wherever a ghost's mark changed (a chain that crosses a
+  // slab's edge): marks are only ever added where a support is marked, so this ends with the same set.
+  const auto sweep = [&] {
+    for (const Entry& e : byHeight_)
+      if (!supported[e.i] && !ps.isGhost(e.i) && restsOnSupport(e.i, -1)) supported[e.i] = 1;
+  };
+  sweep();
+  while (ranks && ranks->comm().any(ranks->shareFlags(supported))) sweep();
+}
+
+void SedimentColumns::shareSurfaces(Decomposition& ranks) {
+  // A column is the rank's whose slab holds its middle; it holds every particle of it (else the ghosts'
+  // reach, which is many columns wide, would be broken: stop rather than give a rank's columns wrongly).
+  const int me = ranks.comm().rank();
+  std::vector<double> state(columns_);
+  for (std::size_t c = 0; c < columns_; ++c) {
+    const double x0 = (static_cast<double>(firstColumn_) + static_cast<double>(c)) * cfg_.dr;
+    if (ranks.ownerAt(x0 + 0.5 * cfg_.dr) == me) {
+      if (!ranks.holdsAll(x0, x0 + cfg_.dr))
+        throw std::runtime_error("sediment columns: rank " + std::to_string(me) + " does not hold every particle "
+                                 "of its column at x = " + std::to_string(x0) + " m");
+      state[c] = state_[c];
+    } else {
+      surface_[c] = -std::numeric_limits<double>::max();
+      state[c] = 0.0;
+    }
+  }
+  ranks.comm().maximum(surface_);
+  ranks.comm().maximum(state);
+  for (std::size_t c = 0; c < columns_; ++c) state_[c] = static_cast<std::uint8_t>(state[c]);
 }
 
 void SedimentColumns::scanColumn(const ParticleSet& ps, const PhaseTable& phases, std::size_t column) {
@@ -228,11 +263,13 @@ long SedimentColumns::halfWindow(double depth) const {
   return cfg_.periodic.active() ? std::min(half, static_cast<long>(columns_) / 2) : half;
 }
 
-void SedimentColumns::findReach() {
+void SedimentColumns::findReach(Decomposition* ranks) {
   // Per column, the columns a window may take in on each side before the first that ends it (no ground, or
   // a wall higher than the column's surface), walked once per column up to the widest window one of its
-  // grains asks for, instead of once per grain.
+  // grains asks for, instead of once per grain. On several ranks the widest is every rank's largest: the
+  // rank holding the whole column has it.
   for (auto& r : reach_) r.assign(columns_, 0);
+  widest_.assign(columns_, 0.0);
   const long nc = static_cast<long>(columns_);
 #pragma omp parallel for schedule(dynamic, kColumnsPerChunk)
   for (long column = 0; column < nc; ++column) {
@@ -240,6 +277,12 @@ void SedimentColumns::findReach() {
     for (std::size_t e = start_[column]; e < start_[column + 1]; ++e)
       if (const std::uint32_t i = byColumn_[e].i; supported[i])
         widest = std::max(widest, halfWindow(std::max(surface_[column] - byColumn_[e].z, 0.0)));
+    widest_[column] = static_cast<double>(widest);
+  }
+  if (ranks) ranks->comm().maximum(widest_);
+#pragma omp parallel for schedule(dynamic, kColumnsPerChunk)
+  for (long column = 0; column < nc; ++column) {
+    const auto widest = static_cast<long>(widest_[column]);
     const double own = surface_[column];
     for (int side = 0; side < 2; ++side)
       for (long offset = 1; offset <= widest; ++offset) {

@@ -20,6 +20,7 @@
 #include "core/particle_set.hpp"
 #include "core/periodic.hpp"
 #include "core/phase.hpp"
+#include "parallel/ranks.hpp"
 
 namespace sedsph {
 
@@ -41,7 +42,10 @@ class SedimentColumns {
   };
   explicit SedimentColumns(Config config) : cfg_(std::move(config)) {}
 
-  void update(const ParticleSet& ps, const Neighbours& nb, const PhaseTable& phases);
+  /// On several ranks (docs/parallel.md) each rank decides its own grains' support, sharing the ghosts' until
+  /// no rank changes one, computes the surfaces of the columns its slab holds and takes the others' from
+  /// their ranks: every grain within the ghosts' reach gets the values of one rank.
+  void update(const ParticleSet& ps, const Neighbours& nb, const PhaseTable& phases, const Ranks& ranks = Ranks());
 
   // Per particle, for the grains after update() (0 elsewhere).
   std::vector<double> pw, sigmaV, tanSlope;  // Pa, Pa, -
@@ -64,12 +68,14 @@ class SedimentColumns {
   bool active(const ParticleSet& ps, std::size_t i) const {
     return ps.isFluid(i) && cfg_.phases[ps.phase[i]].active;
   }
-  void sortColumns(const ParticleSet& ps);
-  void findSupport(const ParticleSet& ps, const Neighbours& nb);
+  void sortColumns(const ParticleSet& ps, Decomposition* ranks);
+  void findSupport(const ParticleSet& ps, const Neighbours& nb, Decomposition* ranks);
+  /// On several ranks: every rank's surfaces of the columns its slab holds.
+  void shareSurfaces(Decomposition& ranks);
   void scanColumn(const ParticleSet& ps, const PhaseTable& phases, std::size_t column);
   /// Half-width of the slope window of a grain this deep, in columns (before the walls and gaps end it).
   long halfWindow(double depth) const;
-  void findReach();
+  void findReach(Decomposition* ranks);
   double slope(std::size_t column, double depth) const;
   /// The column of a position, or columns_ for one outside every column (or not finite).
   std::size_t columnOf(double x, double z) const;
@@ -86,6 +92,7 @@ class SedimentColumns {
   std::vector<double> surface_;       // per column: top of its skeleton (supported grains, else walls), m
   std::vector<std::uint8_t> state_;   // per column: kNoGround, kGrainTop or kWallTop
   std::vector<long> reach_[2];        // per column: columns a slope window may take in to the left, right
+  std::vector<double> widest_;        // per column: the widest window one of its grains asks for, columns
 };
 
 }  // namespace sedsph

@@ -24,12 +24,13 @@ NeighbourList::Policy neighbourPolicy(const Scene& s, const RunConstants& run) {
           run.periodic};
 }
 
-/// Effects whose work is local to a particle and its neighbours within one evaluation: they run on several
-/// ranks. The others (the sediment's column scan, inflow, outflow, events, budgets) need global sums or
-/// recycling across ranks, not built yet (docs/parallel.md).
-constexpr std::array<std::string_view, 11> kDistributedEffects = {
-    "tait_eos",         "continuity",  "pressure_gradient", "laminar_viscosity", "gravity",     "wall_boundary",
-    "density_diffusion", "free_surface", "gate",             "artificial_viscosity", "sps_turbulence"};
+/// Effects that run on several ranks: those local to a particle and its neighbours within one evaluation,
+/// and those whose global sums, columns or recycling go through the Ranks (docs/parallel.md). The others
+/// (shifting, settling, pairing) are not distributed yet.
+constexpr std::array<std::string_view, 15> kDistributedEffects = {
+    "tait_eos",          "continuity",   "pressure_gradient", "laminar_viscosity",    "gravity",
+    "wall_boundary",     "density_diffusion", "free_surface", "gate",              "artificial_viscosity",
+    "sps_turbulence",    "bingham_sediment",  "inflow",       "outflow",           "crossing_event"};
 /// How many list radii an owned particle's rates reach in one evaluation: the wall values from the fluid
 /// (1), the velocity gradient with them (2), the stresses of the neighbours read by the pair terms (3), one
 /// more for the density diffusion's gradient. Dimensionless.
@@ -158,6 +159,7 @@ void Simulation::runStage(Stage stage, StepContext& ctx, bool checkEach, std::st
     if (effects_[e]->stage() != stage) continue;
     const auto t0 = Clock::now();
     effects_[e]->apply(ctx);
+    if (decomposition_ && stage == Stage::PostStep) decomposition_->adopt(ps_);  // keys for what it added
     effectSeconds_[e] += since(t0);
     // The watchdog's diagnosis (checkEach) checks after every effect, so that it can name one.
     if (checkEach && culprit.empty() && firstNonFinite(ps_) >= 0) culprit = std::string(effects_[e]->name());
@@ -168,7 +170,7 @@ std::string Simulation::evaluate(double t, double dt, bool checkEach) {
   std::string culprit;
   if (decomposition_) decomposition_->refresh(ps_);  // ghosts take their owners' state
   gradient_.invalidate();
-  StepContext ctx{ps_, list_.pairs(), kernel_, phases_, run_, t, dt, &gradient_};
+  StepContext ctx{ps_, list_.pairs(), kernel_, phases_, run_, t, dt, &gradient_, &ranks_};
   runStage(Stage::Kinematics, ctx, checkEach, culprit);
   const auto t0 = Clock::now();
   list_.update(ps_);
@@ -188,14 +190,15 @@ std::string Simulation::evaluate(double t, double dt, bool checkEach) {
 
 void Simulation::evaluateOutput(double t) {
   std::string unused;
-  StepContext ctx{ps_, list_.pairs(), kernel_, phases_, run_, t, 0.0, &gradient_};
+  StepContext ctx{ps_, list_.pairs(), kernel_, phases_, run_, t, 0.0, &gradient_, &ranks_};
   runStage(Stage::Output, ctx, false, unused);
 }
 
 void Simulation::postStep(double t, double dt) {
   std::string unused;
-  StepContext ctx{ps_, list_.pairs(), kernel_, phases_, run_, t, dt, &gradient_};
+  StepContext ctx{ps_, list_.pairs(), kernel_, phases_, run_, t, dt, &gradient_, &ranks_};
   runStage(Stage::PostStep, ctx, false, unused);
+  if (decomposition_) decomposition_->settle(ps_);  // the particles added or removed: ghosts chosen again
 }
 
 TimeStepLimit Simulation::chooseDt(double t) const {
@@ -213,7 +216,7 @@ TimeStepLimit Simulation::chooseDt(double t) const {
     const double force = scene_.time.forceFactor * std::sqrt(h / std::sqrt(a2max));
     if (force < best.dt) best = {force, "force"};
   }
-  StepContext ctx{const_cast<ParticleSet&>(ps_), list_.pairs(), kernel_, phases_, run_, t, 0.0, nullptr};
+  StepContext ctx{const_cast<ParticleSet&>(ps_), list_.pairs(), kernel_, phases_, run_, t, 0.0, nullptr, &ranks_};
   for (const auto& e : effects_)
     if (auto lim = e->maxDt(ctx); lim && lim->dt < best.dt) best = *lim;
   if (decomposition_) best = globalLimit(best);
@@ -273,6 +276,7 @@ void Simulation::distribute(const Comm& comm) {
   const double radius = 2.0 * list_.gridEdge(), margin = kMarginRadii * radius;
   decomposition_ = std::make_unique<Decomposition>(comm, list_.gridEdge(), kHaloRadii * radius + margin, margin);
   decomposition_->distribute(ps_);
+  ranks_ = Ranks(decomposition_.get());
 }
 
 void Simulation::gatherParticles(ParticleSet& whole) const {

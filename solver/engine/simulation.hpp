@@ -95,6 +95,7 @@ class Simulation {
   CellList sortCells_;
   std::vector<std::uint32_t> order_;
   std::unique_ptr<Decomposition> decomposition_;  // several ranks only
+  Ranks ranks_;                                   // what the effects see of them
 };
 
 /// Index of the first particle with a non-finite state or rate, or -1.

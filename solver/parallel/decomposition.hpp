@@ -34,6 +34,37 @@ class Decomposition {
   /// Rank 0 receives every owned particle, in the order one rank would hold them (the others: unchanged).
   void gather(const ParticleSet& ps, ParticleSet& whole) const;
 
+  // Particles added and removed after a step (inflow, outflow; docs/parallel.md). Every rank makes the same
+  // calls in the same order, so the ids, the keys and the effects' own state stay the same on every rank.
+  /// Particles appended since the last call (every rank appends the same ones, with the same ids): each
+  /// takes the next key, the end of one rank's storage; the rank whose slab holds it owns it, the others
+  /// hold it as a ghost until the ghosts are chosen again (settle).
+  void adopt(ParticleSet& ps);
+  /// Removes the owned particles `remove` marks on each rank and every rank's ghosts of them; their ids are
+  /// released in key order on every rank (as one rank releases them in its storage order), the other keys
+  /// close up. Collective: every rank calls it, marking its own particles (or none).
+  void removeIf(ParticleSet& ps, const std::vector<std::uint8_t>& remove);
+  /// After the post-step effects: the ghosts chosen again if particles were added or removed.
+  void settle(ParticleSet& ps);
+
+  /// A value of an owned particle, with its order key; inKeyOrder gives every rank all ranks' entries.
+  struct Keyed {
+    std::uint64_t key;
+    double a, b;
+  };
+  /// Every rank's entries on every rank, by ascending key: summed in that order, as one rank sums its storage.
+  std::vector<Keyed> inKeyOrder(const std::vector<Keyed>& mine) const;
+  std::uint64_t key(std::size_t i) const { return key_[i]; }
+  /// Ghosts take their owners' v[i] (a per-particle flag an effect computes on owned particles only);
+  /// returns whether any ghost's value changed here.
+  bool shareFlags(std::vector<std::uint8_t>& v);
+  /// The rank whose slab holds x (as of the last sort).
+  int ownerAt(double x) const { return ownerOf(bounds_, grid_.cellX(x)); }
+  /// Whether this rank holds every particle (owned or ghost) with x in [x0, x1]: the ghosts' reach, less
+  /// the motion they allow, around this rank's particles.
+  bool holdsAll(double x0, double x1) const { return x0 >= band_[0] && x1 <= band_[1]; }
+  const Comm& comm() const { return comm_; }
+
   std::size_t ownedCount() const { return owned_; }
   long ghostSelections() const { return selections_; }
   /// Particles this rank has sent to their new owners at the sorts.
@@ -66,6 +97,11 @@ class Decomposition {
   double edge_, halo_, margin_;
   std::vector<std::uint64_t> key_;
   std::size_t owned_ = 0;
+  std::uint64_t total_ = 0;      // owned particles of all ranks: the next key
+  Grid grid_;                    // the last sort's grid and slabs (ownerAt)
+  std::vector<int> bounds_{0, 1};
+  double band_[2] = {0.0, -1.0};  // holdsAll's interval, m
+  bool changed_ = false;          // particles added or removed since the ghosts were chosen
   std::vector<std::vector<std::uint32_t>> send_, recv_;  // per rank: owned rows sent, ghost rows received
   std::vector<double> xSel_, zSel_;                      // positions when the ghosts were chosen
   std::vector<std::vector<double>> out_, in_;            // the refreshes' messages, reused

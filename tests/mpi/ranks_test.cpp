@@ -35,15 +35,17 @@ long logged(const std::string& log, const std::string& what) {
 /// ranks at the sorts; `chosenAtLeast`: how often the ghosts were chosen (else the test would not exercise
 /// what it claims).
 void expectSameFramesOnRanks(const std::string& name, const std::string& scene, const std::string& end,
-                             bool migrates, long chosenAtLeast) {
+                             bool migrates, long chosenAtLeast, std::vector<std::string>* dirs = nullptr) {
   if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI (install libopenmpi-dev and rebuild)";
   const std::string one = scratchDir(name + "_1");
   const Result r1 = solve({scene, "--out", one, "--overwrite", "--quiet", "--threads", "1", "--end", end});
   ASSERT_EQ(r1.exitCode, 0) << r1.output;
   const std::vector<std::string> frames = framesOf(one);
   ASSERT_GE(frames.size(), 3u);
+  if (dirs) dirs->push_back(one);
   for (int ranks : {2, 3}) {
     const std::string dir = scratchDir(name + "_" + std::to_string(ranks));
+    if (dirs) dirs->push_back(dir);
     const Result r = solveOnRanks(ranks, {scene, "--out", dir, "--overwrite", "--quiet", "--threads", "1", "--end", end});
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const std::vector<std::string> got = framesOf(dir);
@@ -90,11 +92,50 @@ TEST(Ranks, TheHydrostaticTankGivesTheFramesOfOneRank) {
 TEST(Ranks, WhatIsNotDistributedYetIsRefusedByName) {
   if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
   const std::string dir = scratchDir("mpi_refused");
-  const Result r = solveOnRanks(2, {source("cases/embankment_breach/dr0.01.toml"), "--out", dir + "/run", "--quiet"});
+  const Result r = solveOnRanks(2, {source("cases/hydrostatic_tank/settled.toml"), "--out", dir + "/run", "--quiet"});
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("does not run on several MPI ranks yet"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("tait_eos"), std::string::npos) << "the message lists what may run:\n" << r.output;
+  EXPECT_NE(r.output.find("effect 'settling' does not run on several MPI ranks yet"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bingham_sediment"), std::string::npos) << "the message lists what may run:\n" << r.output;
   EXPECT_FALSE(std::ifstream(dir + "/run/particles.pvd").good()) << "nothing is written for a refused run";
+}
+
+/// The value of "key": in summary.json's text ("" if absent).
+std::string summaryValue(const std::string& summary, const std::string& key) {
+  std::smatch m;
+  return std::regex_search(summary, m, std::regex("\"" + key + "\": ([-0-9.e+]+)")) ? m[1].str() : "";
+}
+
+TEST(Ranks, TheBreachWithItsInflowOutflowAndSedimentGivesTheFramesOfOneRank) {
+  // The coarse breach with its outlet moved to x = 1.3 m, into the embankment: at the first step every
+  // grain downstream of it leaves, the cut face then yields and slides out particle by particle, while the
+  // inflow adds columns with the ids the outflow freed. Sediment columns and support chains cross the
+  // slabs' edges (the embankment holds most of the particles, so the edges cut it).
+  if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
+  const std::string dir = scratchDir("mpi_breach_scene");
+  const std::string scene = variant(dir, "cut.toml", source("cases/embankment_breach/dr0.01.toml"),
+                                    "[effects.outflow]\nx = 1.3\n[time]\noutput_interval = 0.05\n");
+  std::vector<std::string> dirs;
+  expectSameFramesOnRanks("mpi_breach", scene, "0.3", true, 30, &dirs);
+  ASSERT_EQ(dirs.size(), 3u);
+  // The sums over the ranks, in the order of one rank: the masses in and out, and per frame the detached
+  // grains and the sediment budget.
+  const std::string one = readText(dirs[0] + "/summary.json");
+  const auto frameValues = [](const std::string& summary) {
+    const std::size_t from = summary.find("\"frame_values\"");
+    return from == std::string::npos ? std::string() : summary.substr(from, summary.find(']', from) - from);
+  };
+  ASSERT_NE(frameValues(one).find("detached_grains"), std::string::npos) << one;
+  for (std::size_t k = 1; k < dirs.size(); ++k) {
+    const std::string got = readText(dirs[k] + "/summary.json");
+    EXPECT_EQ(frameValues(got), frameValues(one)) << dirs[k];
+    for (const std::string key : {"inflow_mass_in_kg_per_m", "outflow_mass_out_sediment_kg_per_m",
+                                  "outflow_mass_out_water_kg_per_m"}) {
+      ASSERT_FALSE(summaryValue(one, key).empty()) << key << " in\n" << one;
+      EXPECT_EQ(summaryValue(got, key), summaryValue(one, key)) << key << " in " << dirs[k];
+    }
+  }
+  EXPECT_GT(std::stod(summaryValue(one, "outflow_mass_out_sediment_kg_per_m")), 0.0) << "the cut removes sand";
+  EXPECT_GT(std::stod(summaryValue(one, "inflow_mass_in_kg_per_m")), 0.0) << "the inflow runs";
 }
 
 std::string failedStep(const std::string& text) {
