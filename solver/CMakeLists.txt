@@ -96,6 +96,8 @@ target_link_libraries(sedsph_integrate PUBLIC sedsph_engine)
 
 sedsph_layer(run
   run/checkpoint.cpp
+  run/checkpoint_parts.cpp
+  run/frame_pieces.cpp
   run/run_dir.cpp
   run/run_log.cpp
   run/runner.cpp

@@ -56,7 +56,8 @@ sedsph_test(case_tests cases
 
 # Several MPI ranks give the frames of one (label mpi); without MPI the tests skip, saying so.
 add_executable(mpi_tests mpi/ranks_test.cpp)
-target_link_libraries(mpi_tests PRIVATE sedsph_test_support GTest::gtest_main)
+target_link_libraries(mpi_tests PRIVATE sedsph_test_support GTest::gtest_main VTK::CommonCore VTK::CommonDataModel
+                      VTK::IOXML)
 if(SEDSPH_HAVE_MPI)
   target_compile_definitions(mpi_tests PRIVATE kMpiBuilt=true MPIEXEC_EXE="${MPIEXEC_EXECUTABLE}"
                              SPH_SOLVE_EXE="$<TARGET_FILE:sph-solve>")

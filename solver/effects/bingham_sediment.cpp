@@ -95,7 +95,7 @@ class BinghamSediment final : public Effect {
 
   /// Grains of the listed phases off the bed (not resting on a chain of grains down to a wall), as of the
   /// last evaluation.
-  void frameValues(const ParticleSet&, std::vector<std::pair<std::string, double>>& out) const override {
+  void frameValues(const ParticleSet&, const Ranks&, std::vector<std::pair<std::string, double>>& out) const override {
     out.emplace_back("detached_grains", static_cast<double>(detached_));
   }
 

@@ -89,8 +89,9 @@ class Effect {
   virtual void load(std::istream&) {}
   virtual void report(EffectReport&) const {}
   /// Numbers the effect records with every frame (summary.json "frame_values"), from the state of the
-  /// frame's evaluation.
-  virtual void frameValues(const ParticleSet&, std::vector<std::pair<std::string, double>>&) const {}
+  /// frame's evaluation. On several ranks every rank calls it with its own particles (ghosts marked): a sum
+  /// goes through the Ranks, so that each rank records the values of one rank.
+  virtual void frameValues(const ParticleSet&, const Ranks&, std::vector<std::pair<std::string, double>>&) const {}
 };
 
 }  // namespace sedsph

@@ -41,7 +41,7 @@ class ParticlePairing final : public Effect {
   Stage stage() const override { return Stage::Diagnostic; }
   void apply(StepContext&) override {}
 
-  void frameValues(const ParticleSet& ps, std::vector<std::pair<std::string, double>>& out) const override {
+  void frameValues(const ParticleSet& ps, const Ranks&, std::vector<std::pair<std::string, double>>& out) const override {
     x_.clear();
     z_.clear();
     for (std::size_t i = 0; i < ps.size(); ++i)

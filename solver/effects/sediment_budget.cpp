@@ -20,13 +20,16 @@ class SedimentBudget final : public Effect {
   Stage stage() const override { return Stage::Diagnostic; }
   void apply(StepContext&) override {}
 
-  void frameValues(const ParticleSet& ps, std::vector<std::pair<std::string, double>>& out) const override {
-    double total = 0.0, deposit = 0.0;
+  void frameValues(const ParticleSet& ps, const Ranks& ranks, std::vector<std::pair<std::string, double>>& out) const override {
+    std::vector<Ranks::Keyed> areas;  // key, area, the area if in the deposit (else none)
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (!ps.isFluid(i) || !active_[ps.phase[i]]) continue;
-      const double area = ps.m[i] / rho0_[ps.phase[i]];
-      total += area;
-      if (ps.x[i] >= depositFromX_) deposit += area;
+      if (!ps.isFluid(i) || ps.isGhost(i) || !active_[ps.phase[i]]) continue;
+      areas.push_back({ranks.key(i), ps.m[i] / rho0_[ps.phase[i]], ps.x[i] >= depositFromX_ ? 1.0 : 0.0});
+    }
+    double total = 0.0, deposit = 0.0;  // m^2, summed in the order of one rank's storage
+    for (const auto& e : ranks.inKeyOrder(areas)) {
+      total += e.a;
+      if (e.b > 0.0) deposit += e.a;
     }
     out.emplace_back("sediment_area_m2", total);
     out.emplace_back("deposit_area_m2", deposit);

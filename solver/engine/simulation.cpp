@@ -242,7 +242,7 @@ void Simulation::sortByCell() {
 
 std::vector<std::pair<std::string, double>> Simulation::frameValues() const {
   std::vector<std::pair<std::string, double>> out;
-  for (const auto& e : effects_) e->frameValues(ps_, out);
+  for (const auto& e : effects_) e->frameValues(ps_, ranks_, out);
   return out;
 }
 

@@ -68,8 +68,11 @@ class Simulation {
   std::vector<EffectTiming> timings() const;
   double neighbourSeconds() const { return neighbourSeconds_; }
   long neighbourBuilds() const { return list_.builds(); }  // list builds so far (the others were refreshes)
-  /// What the effects record with a frame of the state last evaluated (Effect::frameValues).
+  /// What the effects record with a frame of the state last evaluated (Effect::frameValues). On several
+  /// ranks a collective call, on every rank's own particles (not on a gathered state).
   std::vector<std::pair<std::string, double>> frameValues() const;
+  /// What the effects see of the ranks (one rank: the single-rank operations).
+  const Ranks& ranks() const { return ranks_; }
   /// Names of the fields that can be written (core fields and the effects' fields).
   std::vector<std::string> outputFieldNames() const;
 

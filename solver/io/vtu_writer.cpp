@@ -89,15 +89,30 @@ void addFieldData(vtkUnstructuredGrid* grid, const FrameInfo& info) {
   fd->AddArray(c);
 }
 
-}  // namespace
+/// The VTK XML type name of an array ("Float32", "Int64", ...).
+std::string xmlType(vtkDataArray* a) {
+  const int type = a->GetDataType();
+  const bool real = type == VTK_FLOAT || type == VTK_DOUBLE;
+  return (real ? "Float" : "Int") + std::to_string(8 * a->GetDataTypeSize());
+}
 
-void writeVtu(const std::string& path, const ParticleSet& ps, const FrameInfo& info,
-              const std::vector<std::size_t>& subset) {
-  std::vector<std::size_t> order = subset;
-  if (order.empty()) {
-    order.resize(ps.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
+/// The .pvtu's declaration of a grid's points and point arrays.
+std::string declaration(vtkUnstructuredGrid* grid) {
+  std::string d = "    <PPointData>\n";
+  vtkPointData* pd = grid->GetPointData();
+  for (int k = 0; k < pd->GetNumberOfArrays(); ++k) {
+    vtkDataArray* a = pd->GetArray(k);
+    d += "      <PDataArray type=\"" + xmlType(a) + "\" Name=\"" + a->GetName() + "\" NumberOfComponents=\"" +
+         std::to_string(a->GetNumberOfComponents()) + "\"/>\n";
   }
+  d += "    </PPointData>\n    <PPoints>\n      <PDataArray type=\"" + xmlType(grid->GetPoints()->GetData()) +
+       "\" Name=\"Points\" NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+  return d;
+}
+
+/// Writes the particles `order` (any order: written by id) and returns the .pvtu declaration of the file.
+std::string writeParticles(const std::string& path, const ParticleSet& ps, const FrameInfo& info,
+                           std::vector<std::size_t> order) {
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return ps.id[a] < ps.id[b]; });
   const auto n = static_cast<vtkIdType>(order.size());
 
@@ -156,6 +171,33 @@ void writeVtu(const std::string& path, const ParticleSet& ps, const FrameInfo& i
   writer->SetCompressionLevel(info.compressionLevel);
   if (writer->Write() != 1) throw IoError("cannot write " + path + ": the VTK writer failed");
   writeFileAtomically(path, writer->GetOutputString());
+  return declaration(grid);
+}
+
+}  // namespace
+
+void writeVtu(const std::string& path, const ParticleSet& ps, const FrameInfo& info,
+              const std::vector<std::size_t>& subset) {
+  std::vector<std::size_t> order = subset;
+  if (order.empty()) {
+    order.resize(ps.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+  }
+  writeParticles(path, ps, info, std::move(order));
+}
+
+std::string writeVtuPiece(const std::string& path, const ParticleSet& ps, const FrameInfo& info,
+                          const std::vector<std::size_t>& subset) {
+  return writeParticles(path, ps, info, subset);
+}
+
+void writePvtu(const std::string& path, const std::string& declaration, const std::vector<std::string>& pieces) {
+  std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" "
+                     "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <PUnstructuredGrid GhostLevel=\"0\">\n";
+  text += declaration;
+  for (const auto& p : pieces) text += "    <Piece Source=\"" + p + "\"/>\n";
+  text += "  </PUnstructuredGrid>\n</VTKFile>\n";
+  writeFileAtomically(path, text);
 }
 
 }  // namespace sedsph

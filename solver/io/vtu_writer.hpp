@@ -24,4 +24,11 @@ struct FrameInfo {
 void writeVtu(const std::string& path, const ParticleSet& ps, const FrameInfo& info,
               const std::vector<std::size_t>& subset = {});
 
+/// One piece of a frame written in pieces (docs/output-format.md, "Parallel frames"): the particles `subset`
+/// (none is a piece too), by id. Returns the declaration of its points and point arrays for the .pvtu.
+std::string writeVtuPiece(const std::string& path, const ParticleSet& ps, const FrameInfo& info,
+                          const std::vector<std::size_t>& subset);
+/// The .pvtu that lists `pieces` (names relative to its directory), declared as writeVtuPiece returned.
+void writePvtu(const std::string& path, const std::string& declaration, const std::vector<std::string>& pieces);
+
 }  // namespace sedsph

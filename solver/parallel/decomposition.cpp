@@ -365,4 +365,18 @@ bool Decomposition::shareFlags(std::vector<std::uint8_t>& v) {
   return changed;
 }
 
+void Decomposition::owned(const ParticleSet& ps, ParticleSet& mine, std::vector<std::uint64_t>& keys) const {
+  std::vector<double> records;
+  keys.clear();
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (!ps.isGhost(i)) packRecord(ps, i, key_[i], records), keys.push_back(key_[i]);
+  mine.extra = ps.extra;
+  mine.ghost.clear();
+  mine.freeIds = ps.freeIds;
+  mine.nextId = ps.nextId;
+  mine.resize(keys.size());
+  const std::size_t width = recordWidth(ps);
+  for (std::size_t k = 0; k < keys.size(); ++k) unpackRecord(mine, k, records.data() + k * width);
+}
+
 }  // namespace sedsph

@@ -33,6 +33,8 @@ class Decomposition {
   void refresh(ParticleSet& ps);
   /// Rank 0 receives every owned particle, in the order one rank would hold them (the others: unchanged).
   void gather(const ParticleSet& ps, ParticleSet& whole) const;
+  /// This rank's own particles (in key order) and their keys: its part of a checkpoint.
+  void owned(const ParticleSet& ps, ParticleSet& mine, std::vector<std::uint64_t>& keys) const;
 
   // Particles added and removed after a step (inflow, outflow; docs/parallel.md). Every rank makes the same
   // calls in the same order, so the ids, the keys and the effects' own state stay the same on every rank.

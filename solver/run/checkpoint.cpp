@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "durable_file.hpp"
+#include "run/checkpoint_parts.hpp"
 
 namespace sedsph {
 
@@ -136,6 +137,10 @@ class In {
 }  // namespace
 
 void writeCheckpoint(const std::string& path, const Simulation& sim, const RunState& st) {
+  writeFileAtomically(path, checkpointBytes(sim, st));
+}
+
+std::string checkpointBytes(const Simulation& sim, const RunState& st) {
   std::ostringstream os(std::ios::binary);
   {
     Out o(os);
@@ -199,10 +204,11 @@ void writeCheckpoint(const std::string& path, const Simulation& sim, const RunSt
     o.pod(st.neighbourBuilds);
     os.write(kEnd, sizeof kEnd);
   }
-  writeFileAtomically(path, os.str());
+  return os.str();
 }
 
 RunState readCheckpoint(const std::string& path, Simulation& sim) {
+  if (isCheckpointManifest(path)) return readCheckpointParts(path, sim);
   std::ifstream is(path, std::ios::binary | std::ios::ate);
   if (!is) throw std::runtime_error(path + ": cannot open checkpoint");
   const auto size = static_cast<std::uint64_t>(is.tellg());

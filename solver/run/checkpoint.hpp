@@ -32,8 +32,10 @@ struct RunState {
 };
 
 void writeCheckpoint(const std::string& path, const Simulation& sim, const RunState& state);
+/// The bytes writeCheckpoint writes.
+std::string checkpointBytes(const Simulation& sim, const RunState& state);
 /// Restores particles and effect states into `sim` (built from the same scene) and returns the run
-/// state. Throws SceneError if it belongs to another scene, std::runtime_error if the file is damaged
+/// state. A manifest of a checkpoint written in parts by several ranks (run/checkpoint_parts) is read whole. Throws SceneError if it belongs to another scene, std::runtime_error if the file is damaged
 /// (then `sim` may hold part of it: read another checkpoint into it, or none).
 RunState readCheckpoint(const std::string& path, Simulation& sim);
 

@@ -14,6 +14,8 @@
 #include "engine/watchdog.hpp"
 #include "integrate/predictor_corrector.hpp"
 #include "run/checkpoint.hpp"
+#include "run/checkpoint_parts.hpp"
+#include "run/frame_pieces.hpp"
 #include "durable_file.hpp"
 #include "scene/scene_reader.hpp"
 #include "io/vtu_writer.hpp"
@@ -33,9 +35,10 @@ using Clock = std::chrono::steady_clock;
 /// Output times closer than this fraction of an interval count as reached (round-off of t += dt).
 constexpr double kTimeEps = 1e-9;
 
-std::string frameName(long k) {
+/// frames/frame_NNNNNN.vtu, or .pvtu for a frame in pieces.
+std::string frameName(long k, bool pieces = false) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "frames/frame_%06ld.vtu", k);
+  std::snprintf(buf, sizeof buf, "frames/frame_%06ld.%s", k, pieces ? "pvtu" : "vtu");
   return buf;
 }
 
@@ -62,8 +65,9 @@ class Runner {
 
   void startFresh() {
     log_.setQuiet(opt_.quiet || !comm_.root());
-    onRoot(true, [&] {
-      startStats(sim_, st_);
+    startStats(sim_, st_);
+    totals_ = particleTotals(sim_);
+    onRoot(false, [&] {
       createDirectories(dir_);
       writeRunMarker(dir_);
       createDirectories(dir_ + "/frames");
@@ -72,7 +76,6 @@ class Runner {
       log_.open(dir_ + "/log.txt", false);
       describeRun();
     });
-    if (!comm_.root()) startStats(sim_, st_);  // its own particles: the per-step density bounds
     sim_.evaluate(0.0, 0.0);
     writeOutput();
   }
@@ -87,11 +90,15 @@ class Runner {
     sim_.distribute(comm_);
     pvd_.entries() = st_.frames;
     log_.setQuiet(opt_.quiet || !comm_.root());
-    onRoot(true, [&] {
+    totals_ = particleTotals(sim_);
+    const long parts = checkpointRanks(ckpt);
+    onRoot(false, [&] {
       log_.open(dir_ + "/log.txt", true);
       for (const auto& d : damaged) log_.line("warning: skipped " + d);
-      log_.line("restart from " + ckpt + " at t = " + std::to_string(st_.time) + " s, step " +
-                std::to_string(st_.step) + (comm_.distributed() ? " on " + std::to_string(comm_.size()) + " MPI ranks" : ""));
+      log_.line("restart from " + ckpt + (parts > 0 ? " (in the parts of " + std::to_string(parts) + " ranks)" : "") +
+                " at t = " + std::to_string(st_.time) + " s, step " + std::to_string(st_.step) +
+                (comm_.distributed() ? " on " + std::to_string(comm_.size()) + " MPI ranks" : "") +
+                (parts > 0 && parts != comm_.size() ? ": the particles redistributed over the ranks" : ""));
       describeRun();
     });
     evaluated_ = false;
@@ -133,7 +140,8 @@ class Runner {
       if (lastStep) break;
     }
     reduceStats();
-    onRoot(true, [&] { writeSummary("complete"); });
+    totals_ = particleTotals(sim_);
+    onRoot(false, [&] { writeSummary("complete"); });
     if (const Decomposition* d = sim_.decomposition()) {
       const long migrated = comm_.sum(d->migrated()), ghosts = comm_.sum(static_cast<long>(
           sim_.particles().size() - d->ownedCount()));
@@ -172,11 +180,12 @@ class Runner {
       log_.error("sph-solve: " + message);
     };
     if (!comm_.distributed()) {
+      totals_ = particleTotals(sim_);
       record();
-    } else {
+    } else {  // the totals of the frame being written (no collective call on a failing path)
       try {
-        onRoot(true, record);
-      } catch (const IoError&) {  // record() throws none; the gather of a rank that lost its peers may
+        onRoot(false, record);
+      } catch (const IoError&) {  // record() throws none
       }
     }
     return kExitIo;
@@ -201,19 +210,18 @@ class Runner {
 
   void describeRun() {
     const Scene& s = sim_.scene();
-    const ParticleSet& ps = sim_.particles();
     std::ostringstream os;
     os << "case " << s.caseName << " (" << s.path << "): dr = " << s.dr << " m, h = " << s.h() << " m ("
-       << kernelName(s.kernel) << "), c0 = " << sim_.constants().c0 << " m/s, " << ps.size() << " particles, "
+       << kernelName(s.kernel) << "), c0 = " << sim_.constants().c0 << " m/s, " << totals_.total << " particles, "
        << threads_ << " thread(s)" << (opt_.threads > 0 ? "" : " at most (one when that is faster, measured)");
     if (comm_.distributed()) os << " on each of " << comm_.size() << " MPI ranks (slabs along x)";
     log_.line(os.str());
-    std::vector<long> perPhase(sim_.phases().size(), 0);
-    long boundary = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) ps.isFluid(i) ? ++perPhase[ps.phase[i]] : ++boundary;
+    long boundary = totals_.total;  // every particle but the fluid (walls, dummies, inflow buffer)
     std::string line = "particles:";
-    for (std::size_t p = 0; p < perPhase.size(); ++p)
-      line += " " + sim_.phases()[p].name + " " + std::to_string(perPhase[p]);
+    for (std::size_t p = 0; p < totals_.perPhase.size(); ++p) {
+      line += " " + sim_.phases()[p].name + " " + std::to_string(totals_.perPhase[p]);
+      boundary -= totals_.perPhase[p];
+    }
     log_.line(line + ", wall/dummy " + std::to_string(boundary));
     for (const FillReport& f : sim_.fillReports()) {
       std::ostringstream fill;
@@ -228,24 +236,53 @@ class Runner {
     log_.line("active effects: " + active);
   }
 
-  /// Writes a frame of the state last evaluated, after the Output effects (fields only frames show).
+  /// Writes a frame of the state last evaluated, after the Output effects (fields only frames show). On
+  /// several ranks rank 0 gathers it into one file, or (from [output] gather_below particles on) every rank
+  /// writes its piece; the checkpoint the same way.
   void writeOutput() {
     sim_.evaluateOutput(st_.time);
     reduceStats();
-    onRoot(true, [&] { writeFrame(); });
+    frameValues_ = sim_.frameValues();
+    totals_ = particleTotals(sim_);
+    if (comm_.distributed() && totals_.total >= sim_.scene().output.gatherBelow) {
+      writePieces();
+    } else {
+      onRoot(true, [&] { writeFrame(); });
+    }
     if (!comm_.root()) {  // the frame counters the root advanced
       ++st_.frame;
       st_.nextOutput = nextOutputAfter(sim_.scene().time, st_.time);
     }
   }
 
+  FrameInfo frameInfo() const {
+    const Scene& s = sim_.scene();
+    return {st_.time, s.dr, s.h(), s.caseName, &sim_.phases(), s.output.fields, s.output.float64, s.output.compressionLevel};
+  }
+
   /// The frame, its .pvd entry, the checkpoint and the summary (on several ranks: rank 0, gathered state).
   void writeFrame() {
-    const Scene& s = sim_.scene();
-    FrameInfo info{st_.time, s.dr, s.h(), s.caseName, &sim_.phases(), s.output.fields, s.output.float64,
-                   s.output.compressionLevel};
     const std::string name = frameName(st_.frame);
-    writeVtu(dir_ + "/" + name, sim_.particles(), info);
+    writeVtu(dir_ + "/" + name, sim_.particles(), frameInfo());
+    listFrame(name);
+    writeCheckpointKeeping();  // on several ranks: the whole state, gathered (docs/parallel.md)
+    writeSummary("running");
+  }
+
+  /// A frame in pieces: every rank's piece and rank 0's .pvtu, then the checkpoint in parts.
+  void writePieces() {
+    const std::string name = frameName(st_.frame, true);
+    writeFramePieces(dir_, name, sim_, frameInfo(), comm_);
+    onRoot(false, [&] { listFrame(name); });
+    writeCheckpointParts(dir_ + "/checkpoint/" + checkpointName(st_.step), sim_, savedState(), comm_);
+    onRoot(false, [&] {
+      removeOldCheckpoints();
+      writeSummary("running");
+    });
+  }
+
+  /// The .pvd entry of the frame just written and the frame counters.
+  void listFrame(const std::string& name) {
     try {
       pvd_.add(st_.time, name);
     } catch (const IoError&) {  // keep frames/ to what the .pvd lists (a restart writes this frame again)
@@ -255,11 +292,9 @@ class Runner {
       throw;
     }
     st_.frames = pvd_.entries();
-    st_.frameValues.push_back(sim_.frameValues());
+    st_.frameValues.push_back(frameValues_);
     ++st_.frame;
-    st_.nextOutput = nextOutputAfter(s.time, st_.time);
-    writeCheckpointKeeping();  // on several ranks: the whole state, gathered (docs/parallel.md)
-    writeSummary("running");
+    st_.nextOutput = nextOutputAfter(sim_.scene().time, st_.time);
   }
 
   /// Runs `write` on rank 0 only, with every rank's particles gathered into the Simulation when `gathered`
@@ -311,7 +346,8 @@ class Runner {
       text = os.str();
     }
     text = comm_.broadcast(text, writer);
-    onRoot(true, [&] {  // rank 0 holds the frame list
+    totals_ = particleTotals(sim_);
+    onRoot(false, [&] {  // rank 0 holds the frame list
       text += "; the last good frame is " + (st_.frames.empty() ? std::string("(none)") : st_.frames.back().file);
       createDirectories(dir_ + "/failure");
       writeFileAtomically(dir_ + "/failure/diagnosis.txt", text + "\n");
@@ -321,28 +357,35 @@ class Runner {
     return kExitUnstable;
   }
 
-  void writeCheckpointKeeping() {
+  /// The run state a checkpoint holds: with the cost so far.
+  RunState savedState() const {
     RunState saved = st_;
     saved.wallSeconds = wallSeconds();
     saved.effectSeconds = effectSeconds();
     saved.neighbourSeconds = neighbourSeconds();
     saved.neighbourBuilds = neighbourBuilds();
+    return saved;
+  }
+
+  void writeCheckpointKeeping() {
+    writeCheckpoint(dir_ + "/checkpoint/" + checkpointName(st_.step), sim_, savedState());
+    removeOldCheckpoints();
+  }
+
+  /// Keeps the newest [output] checkpoints_kept checkpoints (a manifest with its parts).
+  void removeOldCheckpoints() {
     const std::string dir = dir_ + "/checkpoint";
-    writeCheckpoint(dir + "/" + checkpointName(st_.step), sim_, saved);
     std::vector<std::string> all;
     for (const auto& e : fs::directory_iterator(dir))
       if (e.path().extension() == ".bin") all.push_back(e.path().string());
     std::sort(all.begin(), all.end());
     const std::size_t keep = static_cast<std::size_t>(sim_.scene().output.checkpointsKept);
-    for (std::size_t k = 0; k + keep < all.size(); ++k) {
-      std::error_code ec;
-      if (!fs::remove(all[k], ec) && ec) throw IoError("cannot remove the old checkpoint " + all[k] + ": " + ec.message());
-    }
+    for (std::size_t k = 0; k + keep < all.size(); ++k) removeCheckpoint(all[k]);
   }
 
   void writeSummary(const std::string& status, const std::string& failure = "") {
     SummaryContext c{status, threads_, wallSeconds(), endTime_, failure, effectSeconds(),
-                     neighbourSeconds(), neighbourBuilds(), choice_.stepsOnOne()};
+                     neighbourSeconds(), neighbourBuilds(), choice_.stepsOnOne(), totals_};
     writeFileAtomically(dir_ + "/summary.json", summaryJson(sim_, st_, c));
   }
 
@@ -405,6 +448,7 @@ class Runner {
        << (st_.frames.empty() ? 0.0 : st_.frames.back().time) << " s; the offenders and their neighbours are in "
        << dir_ << "/failure/offenders.vtu";
     writeFileAtomically(dir_ + "/failure/diagnosis.txt", os.str() + "\n");
+    totals_ = particleTotals(sim_);
     writeSummary("failed", os.str());
     log_.line("sph-solve: " + os.str());
     return kExitUnstable;
@@ -426,6 +470,8 @@ class Runner {
   Clock::time_point t0_ = Clock::now();
   const Comm& comm_ = Comm::world();
   ParticleSet whole_;  // rank 0 of several: every rank's particles, while a frame or the summary is written
+  ParticleTotals totals_;  // of every rank, as of the last frame (or the end, a failure)
+  std::vector<std::pair<std::string, double>> frameValues_;  // of the frame being written
 };
 
 /// The initial particles must lie where the watchdog allows them: a fill outside the walls' domain, or

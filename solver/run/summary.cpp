@@ -9,10 +9,29 @@ namespace sedsph {
 
 std::vector<double> massPerPhase(const Simulation& sim) {
   const ParticleSet& ps = sim.particles();
-  std::vector<double> mass(sim.phases().size(), 0.0);
+  std::vector<Ranks::Keyed> fluid;  // key, mass, phase
   for (std::size_t i = 0; i < ps.size(); ++i)
-    if (ps.isFluid(i)) mass[ps.phase[i]] += ps.m[i];
+    if (ps.isFluid(i) && !ps.isGhost(i)) fluid.push_back({sim.ranks().key(i), ps.m[i], static_cast<double>(ps.phase[i])});
+  std::vector<double> mass(sim.phases().size(), 0.0);
+  for (const auto& e : sim.ranks().inKeyOrder(fluid)) mass[static_cast<std::size_t>(e.b)] += e.a;
   return mass;
+}
+
+ParticleTotals particleTotals(const Simulation& sim) {
+  const ParticleSet& ps = sim.particles();
+  ParticleTotals t;
+  t.perPhase.assign(sim.phases().size(), 0);
+  std::vector<long> counts(4 + t.perPhase.size(), 0);  // the kinds, then the fluid per phase
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.isGhost(i)) continue;
+    ++counts[static_cast<std::size_t>(ps.kind[i])];
+    if (ps.isFluid(i)) ++counts[4 + ps.phase[i]];
+  }
+  if (const Decomposition* d = sim.ranks().decomposition()) d->comm().sum(counts);
+  for (std::size_t k = 0; k < 4; ++k) t.kinds[k] = counts[k], t.total += counts[k];
+  for (std::size_t p = 0; p < t.perPhase.size(); ++p) t.perPhase[p] = counts[4 + p];
+  t.mass = massPerPhase(sim);
+  return t;
 }
 
 void startStats(const Simulation& sim, RunState& st) {
@@ -36,7 +55,6 @@ void sampleStats(const Simulation& sim, RunState& st) {
 
 std::string summaryJson(const Simulation& sim, const RunState& st, const SummaryContext& c) {
   const Scene& s = sim.scene();
-  const ParticleSet& ps = sim.particles();
   const auto& phases = sim.phases();
   JsonWriter j;
   j.beginObject();
@@ -46,16 +64,11 @@ std::string summaryJson(const Simulation& sim, const RunState& st, const Summary
   j.value("steps_on_one_thread", c.stepsOnOneThread);
   j.value("wall_seconds", c.wallSeconds).value("frames", static_cast<long>(st.frames.size()));
 
-  std::vector<long> perPhase(phases.size(), 0);
-  long kinds[4] = {0, 0, 0, 0};
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    ++kinds[static_cast<int>(ps.kind[i])];
-    if (ps.isFluid(i)) ++perPhase[ps.phase[i]];
-  }
-  j.beginObject("particles").value("total", ps.size());
-  for (int k = 0; k < 4; ++k) j.value(kKindNames[static_cast<std::size_t>(k)], kinds[k]);
+  const ParticleTotals& totals = c.totals;
+  j.beginObject("particles").value("total", totals.total);
+  for (int k = 0; k < 4; ++k) j.value(kKindNames[static_cast<std::size_t>(k)], totals.kinds[k]);
   j.beginObject("per_phase");
-  for (std::size_t p = 0; p < phases.size(); ++p) j.value(phases[p].name, perPhase[p]);
+  for (std::size_t p = 0; p < phases.size(); ++p) j.value(phases[p].name, totals.perPhase[p]);
   j.endObject().endObject();
 
   j.beginArray("effects");
@@ -68,7 +81,7 @@ std::string summaryJson(const Simulation& sim, const RunState& st, const Summary
   for (const auto& [k, v] : st.limiterCounts) j.value(k, v);
   j.endObject();
 
-  const std::vector<double> massEnd = massPerPhase(sim);
+  const std::vector<double>& massEnd = totals.mass;
   j.beginObject("rho_over_rho0");
   for (std::size_t p = 0; p < phases.size(); ++p) {
     j.beginObject(phases[p].name);

@@ -9,12 +9,23 @@
 
 namespace sedsph {
 
-/// Starts the per-phase statistics of RunState (mass at the start, rho/rho0 extremes).
+/// Starts the per-phase statistics of RunState (mass at the start, rho/rho0 extremes). Collective on ranks.
 void startStats(const Simulation& sim, RunState& st);
 /// Folds the current state into the rho/rho0 extremes (called every step).
 void sampleStats(const Simulation& sim, RunState& st);
 
+/// The fluid's mass per phase, kg per m; on several ranks every rank's, summed in the order of one rank's
+/// storage (a collective call on each rank's own particles).
 std::vector<double> massPerPhase(const Simulation& sim);
+
+/// The particle counts and masses summary.json reports, of every rank (collective, as massPerPhase).
+struct ParticleTotals {
+  long total = 0;
+  long kinds[4] = {0, 0, 0, 0};  // by Kind
+  std::vector<long> perPhase;    // fluid particles
+  std::vector<double> mass;      // kg per m, fluid
+};
+ParticleTotals particleTotals(const Simulation& sim);
 
 struct SummaryContext {
   std::string status;  // running | complete | failed
@@ -27,6 +38,7 @@ struct SummaryContext {
   double neighbourSeconds = 0.0;
   long neighbourBuilds = 0;
   long stepsOnOneThread = 0;  // this session's steps that ran on one of the `threads` (ThreadChoice)
+  ParticleTotals totals;      // as of the summary's state (particleTotals)
 };
 
 std::string summaryJson(const Simulation& sim, const RunState& st, const SummaryContext& c);

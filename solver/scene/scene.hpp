@@ -71,6 +71,11 @@ struct OutputSpec {
   bool float64 = false;
   int compressionLevel = 1;   // zlib level, 1..9
   int checkpointsKept = 2;
+  /// On several MPI ranks: below this many particles rank 0 gathers each frame and checkpoint into one file
+  /// (the single-rank form); from it on, every rank writes its piece (docs/parallel.md). Particles.
+  long gatherBelow = kDefaultGatherBelow;
+  /// About 0.3 GB of a frame's state gathered on rank 0 (some 40 values of 8 bytes a particle).
+  static constexpr long kDefaultGatherBelow = 1'000'000;
 };
 
 struct Scene {

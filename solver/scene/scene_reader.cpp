@@ -180,6 +180,8 @@ void readOutput(const Params& root, Scene& s) {
     o->fail("compression_level", "must be 1..9 (zlib level)");
   s.output.checkpointsKept = static_cast<int>(o->integer("checkpoints_kept", 2));
   if (s.output.checkpointsKept < 1) o->fail("checkpoints_kept", "must be >= 1");
+  s.output.gatherBelow = o->integer("gather_below", OutputSpec::kDefaultGatherBelow);
+  if (s.output.gatherBelow < 0) o->fail("gather_below", "must be >= 0 (particles; 0: always in pieces)");
   o->finish();
 }
 

@@ -12,6 +12,16 @@
 #include <regex>
 #include <string>
 
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <map>
+
 #include "run_case.hpp"
 
 namespace sedsph::test {
@@ -179,29 +189,97 @@ pid_t startOnRanks(int ranks, const std::vector<std::string>& args) {
   return pid;
 }
 
+/// Runs the scene to 0.2 s on 2 ranks into `dir` and kills every rank (SIGKILL) once its sixth frame (of the
+/// extension given) is written, before the twentieth.
+::testing::AssertionResult killedOnTwoRanks(const std::string& scene, const std::string& dir, const std::string& ext) {
+  const pid_t group = startOnRanks(2, {scene, "--out", dir, "--quiet", "--threads", "1", "--end", "0.2"});
+  if (group <= 0) return ::testing::AssertionFailure() << "mpirun did not start";
+  bool some = false;
+  for (int waited = 0; waited < 1200 && !some; ++waited) {
+    usleep(100000);
+    some = std::ifstream(dir + "/frames/frame_000006" + ext).good();
+  }
+  kill(-group, SIGKILL);
+  waitpid(group, nullptr, 0);
+  if (!some) return ::testing::AssertionFailure() << "no sixth frame within 120 s";
+  if (std::ifstream(dir + "/frames/frame_000020" + ext).good())
+    return ::testing::AssertionFailure() << "the run ended before it was killed";
+  return ::testing::AssertionSuccess();
+}
+
 TEST(Ranks, ARunKilledOnTwoRanksResumesOnThreeWithTheFramesOfOneUninterrupted) {
   if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
   const std::string scene = source("cases/dam_break_wet/d38_gate_from_rest_coarse.toml");
   const std::string one = scratchDir("mpi_restart_1"), dir = scratchDir("mpi_restart_n") + "/run";
   ASSERT_EQ(solve({scene, "--out", one, "--overwrite", "--quiet", "--threads", "1", "--end", "0.2"}).exitCode, 0);
   // Killed (SIGKILL, every rank) once it has written some frames; frames and checkpoints are written whole.
-  const pid_t group = startOnRanks(2, {scene, "--out", dir, "--quiet", "--threads", "1", "--end", "0.2"});
-  ASSERT_GT(group, 0);
-  bool some = false;
-  for (int waited = 0; waited < 1200 && !some; ++waited) {
-    usleep(100000);
-    some = std::ifstream(dir + "/frames/frame_000006.vtu").good();
-  }
-  kill(-group, SIGKILL);
-  waitpid(group, nullptr, 0);
-  ASSERT_TRUE(some) << "no sixth frame within 120 s";
-  ASSERT_FALSE(std::ifstream(dir + "/frames/frame_000020.vtu").good()) << "the run ended before it was killed";
+  ASSERT_TRUE(killedOnTwoRanks(scene, dir, ".vtu"));
   const Result r = solveOnRanks(3, {scene, "--restart", dir, "--quiet", "--threads", "1", "--end", "0.2"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(readText(dir + "/log.txt").find("on 3 MPI ranks"), std::string::npos);
   const auto a = framesOf(one), b = framesOf(dir);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(readText(a[k]) == readText(b[k])) << b[k] << " differs from " << a[k];
+}
+
+/// Every particle of a frame (a .vtu, or a .pvtu with its pieces) by id: its position and every point array.
+std::map<long, std::vector<double>> particlesById(const std::string& file) {
+  vtkSmartPointer<vtkUnstructuredGrid> grid;
+  if (file.size() > 5 && file.substr(file.size() - 5) == ".pvtu") {
+    vtkNew<vtkXMLPUnstructuredGridReader> r;
+    r->SetFileName(file.c_str());
+    r->Update();
+    grid = r->GetOutput();
+  } else {
+    vtkNew<vtkXMLUnstructuredGridReader> r;
+    r->SetFileName(file.c_str());
+    r->Update();
+    grid = r->GetOutput();
+  }
+  std::map<long, std::vector<double>> out;
+  vtkPointData* pd = grid->GetPointData();
+  vtkDataArray* id = pd->GetArray("id");
+  if (id == nullptr) return out;
+  for (vtkIdType k = 0; k < grid->GetNumberOfPoints(); ++k) {
+    double p[3];
+    grid->GetPoint(k, p);
+    std::vector<double> v{p[0], p[2]};
+    for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+      for (int c = 0; c < pd->GetArray(a)->GetNumberOfComponents(); ++c) v.push_back(pd->GetArray(a)->GetComponent(k, c));
+    out[static_cast<long>(id->GetTuple1(k))] = v;
+  }
+  return out;
+}
+
+TEST(Ranks, FramesAndCheckpointsInPiecesHoldTheParticlesOfOneRankAndResumeOnAnotherRankCount) {
+  // gather_below = 0: every frame a .pvtu with one piece per rank, every checkpoint a manifest and one part
+  // per rank. Killed on 2 ranks, resumed on 3 from the parts; each frame holds the particles of one
+  // uninterrupted rank, every value the same (pieces are in id order within a rank, so the bytes differ).
+  if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
+  const std::string scenes = scratchDir("mpi_pieces_scene");
+  const std::string scene = variant(scenes, "pieces.toml", source("cases/dam_break_wet/d38_gate_from_rest_coarse.toml"),
+                                    "[output]\ngather_below = 0\n");
+  const std::string one = scratchDir("mpi_pieces_1"), dir = scratchDir("mpi_pieces_n") + "/run";
+  ASSERT_EQ(solve({scene, "--out", one, "--overwrite", "--quiet", "--threads", "1", "--end", "0.2"}).exitCode, 0);
+  ASSERT_TRUE(killedOnTwoRanks(scene, dir, ".pvtu"));
+  const Result r = solveOnRanks(3, {scene, "--restart", dir, "--quiet", "--threads", "1", "--end", "0.2"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string log = readText(dir + "/log.txt");
+  EXPECT_NE(log.find("(in the parts of 2 ranks)"), std::string::npos) << log;
+  EXPECT_NE(log.find("on 3 MPI ranks: the particles redistributed"), std::string::npos) << log;
+  EXPECT_TRUE(std::ifstream(dir + "/frames/frame_000010_r2.vtu").good()) << "3 pieces after the restart";
+  const auto a = framesOf(one), b = framesOf(dir);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(b[k].substr(b[k].size() - 5), ".pvtu") << b[k];
+    const auto want = particlesById(a[k]), got = particlesById(b[k]);
+    ASSERT_FALSE(want.empty()) << a[k];
+    EXPECT_TRUE(got == want) << b[k] << " holds other particles or values than " << a[k];
+  }
+  // One rank resumes from parts too: the newest checkpoint is a manifest.
+  const Result single = solve({scene, "--restart", dir, "--quiet", "--threads", "1", "--end", "0.25"});
+  ASSERT_EQ(single.exitCode, 0) << single.output;
+  EXPECT_NE(readText(dir + "/log.txt").find("(in the parts of 3 ranks)"), std::string::npos);
 }
 
 }  // namespace
