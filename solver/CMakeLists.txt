@@ -101,6 +101,7 @@ sedsph_layer(run
   run/run_dir.cpp
   run/run_log.cpp
   run/runner.cpp
+  run/run_scene.cpp
   run/summary.cpp
   run/thread_choice.cpp)
 target_link_libraries(sedsph_run PUBLIC sedsph_integrate)
