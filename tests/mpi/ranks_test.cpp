@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -280,6 +281,32 @@ TEST(Ranks, FramesAndCheckpointsInPiecesHoldTheParticlesOfOneRankAndResumeOnAnot
   const Result single = solve({scene, "--restart", dir, "--quiet", "--threads", "1", "--end", "0.25"});
   ASSERT_EQ(single.exitCode, 0) << single.output;
   EXPECT_NE(readText(dir + "/log.txt").find("(in the parts of 3 ranks)"), std::string::npos);
+}
+
+TEST(Ranks, AFullDiskStopsEveryRankWithExit4NamingTheRankAndListsOnlyWholeFrames) {
+  // Each rank under a file-size limit (RLIMIT_FSIZE, ulimit -f counts 512-byte blocks; SIGXFSZ ignored so that
+  // write(2) fails with EFBIG as on a full disk): 200 kB, above a frame's piece (about 40 kB at dr = 4 mm),
+  // below a checkpoint's part (about 450 kB). The first frame's pieces and .pvtu are written, its checkpoint
+  // is not: every rank stops with exit 4, the summary names the rank and the file.
+  if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
+  const std::string scenes = scratchDir("mpi_full_scene"), dir = scratchDir("mpi_full") + "/run";
+  const std::string scene = variant(scenes, "pieces.toml", source("cases/dam_break_wet/d38_gate_from_rest_coarse.toml"),
+                                    "[output]\ngather_below = 0\n");
+  const std::string cmd = std::string(MPIEXEC_EXE) + " --oversubscribe" + (geteuid() == 0 ? " --allow-run-as-root" : "") +
+                          " -np 2 sh -c \"trap '' XFSZ; ulimit -f 400; exec '" + SPH_SOLVE_EXE + "' '" + scene +
+                          "' --out '" + dir + "' --quiet --threads 1 --end 0.05\"";
+  const Result r = runCommand(cmd);
+  EXPECT_EQ(r.exitCode, 4) << r.output;
+  const std::string summary = readText(dir + "/summary.json");
+  EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("rank "), std::string::npos) << "the failure names the rank:\n" << summary;
+  EXPECT_NE(summary.find(".part.tmp: File too large"), std::string::npos) << summary;
+  const auto frames = framesOf(dir);
+  ASSERT_GE(frames.size(), 1u) << "the first frame's pieces fit under the limit";
+  for (const auto& f : frames) EXPECT_FALSE(particlesById(f).empty()) << f << " is listed but not whole";
+  for (const char* sub : {"/frames", "/checkpoint"})
+    for (const auto& e : std::filesystem::directory_iterator(dir + sub))
+      EXPECT_NE(e.path().extension(), ".tmp") << e.path() << " left behind";
 }
 
 }  // namespace
