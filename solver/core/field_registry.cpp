@@ -5,10 +5,10 @@
 namespace sedsph {
 
 std::vector<double>& FieldRegistry::add(const std::string& name, const std::string& unit,
-                                        FieldType type) {
+                                        FieldType type, FieldUse use) {
   for (auto& f : fields_)
     if (f.name == name) return f.values;
-  fields_.push_back(Field{name, unit, type, std::vector<double>(size_, 0.0)});
+  fields_.push_back(Field{name, unit, type, std::vector<double>(size_, 0.0), use});
   return fields_.back().values;
 }
 

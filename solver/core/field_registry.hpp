@@ -9,6 +9,10 @@
 namespace sedsph {
 
 enum class FieldType : std::uint8_t { Real, Flag };  // Flag: 0/1 values, written as Int32
+/// State: a value a particle carries from one evaluation to the next. Evaluated: computed in every
+/// evaluation before anything reads it (or only for the frames), for ghosts too, so that on several ranks
+/// the ghosts' refresh need not send it (docs/parallel.md).
+enum class FieldUse : std::uint8_t { State, Evaluated };
 
 /// Fields one effect writes and others read, by the names they are registered (and written) under.
 namespace fields {
@@ -25,11 +29,12 @@ class FieldRegistry {
     std::string unit;
     FieldType type = FieldType::Real;
     std::vector<double> values;
+    FieldUse use = FieldUse::State;
   };
 
   /// Adds (or returns the existing) field of this name, sized to the current particle count.
   std::vector<double>& add(const std::string& name, const std::string& unit,
-                           FieldType type = FieldType::Real);
+                           FieldType type = FieldType::Real, FieldUse use = FieldUse::State);
   std::vector<double>* find(const std::string& name);
   const std::vector<double>* find(const std::string& name) const;
   const Field* field(const std::string& name) const;

@@ -44,11 +44,12 @@ class BinghamSediment final : public Effect {
   Stage stage() const override { return Stage::Rheology; }
 
   void declareFields(FieldRegistry& f) override {
-    f.add("sqrt_II_E", "1/s");
-    f.add("tau_y", "Pa");
-    f.add("sigma_eff", "Pa");
-    f.add("bed_slope", "deg");
-    f.add("yielded", "-", FieldType::Flag);
+    // Every evaluation writes them for every grain, ghosts included; only the frames read them.
+    f.add("sqrt_II_E", "1/s", FieldType::Real, FieldUse::Evaluated);
+    f.add("tau_y", "Pa", FieldType::Real, FieldUse::Evaluated);
+    f.add("sigma_eff", "Pa", FieldType::Real, FieldUse::Evaluated);
+    f.add("bed_slope", "deg", FieldType::Real, FieldUse::Evaluated);
+    f.add("yielded", "-", FieldType::Flag, FieldUse::Evaluated);
   }
 
   void apply(StepContext& ctx) override {

@@ -15,7 +15,7 @@ class FreeSurface final : public Effect {
   explicit FreeSurface(double beta) : beta_(beta) {}
   std::string_view name() const override { return "free_surface"; }
   Stage stage() const override { return Stage::Output; }
-  void declareFields(FieldRegistry& f) override { f.add("free_surface", "-", FieldType::Flag); }
+  void declareFields(FieldRegistry& f) override { f.add("free_surface", "-", FieldType::Flag, FieldUse::Evaluated); }
 
   void apply(StepContext& ctx) override {
     ParticleSet& ps = ctx.ps;

@@ -30,8 +30,9 @@ class SpsTurbulence final : public Effect {
   Stage stage() const override { return Stage::Rheology; }
 
   void declareFields(FieldRegistry& f) override {
-    f.add("nu_t", "m^2/s");
-    f.add("k_sps", "m^2/s^2");
+    // Written for every water particle, ghosts included, before the pair terms read them.
+    f.add("nu_t", "m^2/s", FieldType::Real, FieldUse::Evaluated);
+    f.add("k_sps", "m^2/s^2", FieldType::Real, FieldUse::Evaluated);
   }
 
   void apply(StepContext& ctx) override {

@@ -28,8 +28,9 @@ class WallBoundary final : public Effect {
   bool treatsWalls() const override { return true; }
 
   void declareFields(FieldRegistry& f) override {
-    f.add(fields::kWallVx, "m/s");
-    f.add(fields::kWallVz, "m/s");
+    // Written for every wall particle, ghosts included, in the Boundary stage; read only after it.
+    f.add(fields::kWallVx, "m/s", FieldType::Real, FieldUse::Evaluated);
+    f.add(fields::kWallVz, "m/s", FieldType::Real, FieldUse::Evaluated);
   }
 
   void apply(StepContext& ctx) override {

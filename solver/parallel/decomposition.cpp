@@ -249,16 +249,16 @@ void Decomposition::refresh(ParticleSet& ps) {
   out_.resize(send_.size());
   for (std::size_t q = 0; q < send_.size(); ++q) {
     out_[q].clear();  // the capacity stays
-    for (std::uint32_t i : send_[q]) packRecord(ps, i, key_[i], out_[q]);
+    for (std::uint32_t i : send_[q]) packRefresh(ps, i, out_[q]);
     valuesSent_ += static_cast<long>(out_[q].size());
   }
   comm_.exchange(out_, in_);
   const auto& in = in_;
-  const std::size_t width = recordWidth(ps);
+  const std::size_t width = refreshWidth(ps);
   for (std::size_t q = 0; q < recv_.size(); ++q) {
     if (static_cast<int>(q) == comm_.rank()) continue;
     if (in[q].size() != recv_[q].size() * width) throw std::logic_error("decomposition: ghost message of the wrong size");
-    for (std::size_t g = 0; g < recv_[q].size(); ++g) unpackRecord(ps, recv_[q][g], in[q].data() + g * width);
+    for (std::size_t g = 0; g < recv_[q].size(); ++g) unpackRefresh(ps, recv_[q][g], in[q].data() + g * width);
   }
 }
 

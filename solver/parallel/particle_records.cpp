@@ -37,4 +37,35 @@ std::uint64_t unpackRecord(ParticleSet& ps, std::size_t i, const double* record)
   return key;
 }
 
+namespace {
+template <class PS, class F>
+void forEachRefreshed(PS& ps, F&& f) {
+  for (auto* v : {&ps.x, &ps.z, &ps.vx, &ps.vz, &ps.rho, &ps.m, &ps.p, &ps.mu}) f(*v);
+}
+constexpr std::size_t kRefreshedCore = 10;  // 8 real arrays, rigid, kind
+}  // namespace
+
+std::size_t refreshWidth(const ParticleSet& ps) {
+  std::size_t n = kRefreshedCore;
+  for (const auto& f : ps.extra.fields()) n += f.use == FieldUse::State ? 1 : 0;
+  return n;
+}
+
+void packRefresh(const ParticleSet& ps, std::size_t i, std::vector<double>& out) {
+  forEachRefreshed(ps, [&](const std::vector<double>& v) { out.push_back(v[i]); });
+  out.push_back(ps.rigid[i]);
+  out.push_back(static_cast<double>(static_cast<std::uint8_t>(ps.kind[i])));
+  for (const auto& f : ps.extra.fields())
+    if (f.use == FieldUse::State) out.push_back(f.values[i]);
+}
+
+void unpackRefresh(ParticleSet& ps, std::size_t i, const double* record) {
+  const double* r = record;
+  forEachRefreshed(ps, [&](std::vector<double>& v) { v[i] = *r++; });
+  ps.rigid[i] = static_cast<std::uint8_t>(*r++);
+  ps.kind[i] = static_cast<Kind>(static_cast<std::uint8_t>(*r++));
+  for (auto& f : ps.extra.fields())
+    if (f.use == FieldUse::State) f.values[i] = *r++;
+}
+
 }  // namespace sedsph

@@ -16,4 +16,11 @@ void packRecord(const ParticleSet& ps, std::size_t i, std::uint64_t key, std::ve
 /// Particle i takes the record's values; returns its key.
 std::uint64_t unpackRecord(ParticleSet& ps, std::size_t i, const double* record);
 
+/// A ghost's refresh before an evaluation: only what the evaluation reads before it computes it itself (the
+/// state, the pressure, viscosity and rigid state of the last evaluation, the kind, the State fields); the
+/// rates, volume, ids, phase, body and key, which do not change or are computed anew, stay.
+std::size_t refreshWidth(const ParticleSet& ps);
+void packRefresh(const ParticleSet& ps, std::size_t i, std::vector<double>& out);
+void unpackRefresh(ParticleSet& ps, std::size_t i, const double* record);
+
 }  // namespace sedsph

@@ -55,7 +55,7 @@ struct Part {
 /// Reads a manifest's bytes, each read bounded by what is left.
 class ManifestReader {
  public:
-  ManifestReader(std::string path, std::string bytes) : path_(std::move(path)), bytes_(std::move(bytes)) {}
+  ManifestReader(const std::string& path, const std::string& bytes) : path_(path), bytes_(bytes) {}
   template <class T>
   T pod() {
     need(sizeof(T));
@@ -89,7 +89,8 @@ class ManifestReader {
 };
 
 std::vector<Part> readManifest(const std::string& path) {
-  ManifestReader in(path, readBytes(path));
+  const std::string bytes = readBytes(path);
+  ManifestReader in(path, bytes);
   in.expect(kManifestMagic, sizeof kManifestMagic, "not a manifest");
   if (in.pod<std::uint32_t>() != kManifestVersion) in.fail("written by another version");
   const auto ranks = in.pod<std::uint64_t>();
