@@ -124,7 +124,7 @@ void Simulation::runForces(StepContext& ctx, bool checkEach, std::string& culpri
   }
   pairPassSeconds_ += since(offers);
   auto check = [&](std::size_t e) {
-    if (checkEach && culprit.empty() && firstNonFinite(ps_) >= 0) culprit = std::string(effects_[e]->name());
+    if (checkEach && culprit.empty() && nonFiniteOnAnyRank()) culprit = std::string(effects_[e]->name());
   };
   // Body forces: the Force-stage effects with work of their own, in catalogue order.
   for (std::size_t e = 0; e < effects_.size(); ++e) {
@@ -162,7 +162,7 @@ void Simulation::runStage(Stage stage, StepContext& ctx, bool checkEach, std::st
     if (decomposition_ && stage == Stage::PostStep) decomposition_->adopt(ps_);  // keys for what it added
     effectSeconds_[e] += since(t0);
     // The watchdog's diagnosis (checkEach) checks after every effect, so that it can name one.
-    if (checkEach && culprit.empty() && firstNonFinite(ps_) >= 0) culprit = std::string(effects_[e]->name());
+    if (checkEach && culprit.empty() && nonFiniteOnAnyRank()) culprit = std::string(effects_[e]->name());
   }
 }
 
@@ -283,8 +283,14 @@ void Simulation::gatherParticles(ParticleSet& whole) const {
   if (decomposition_) decomposition_->gather(ps_, whole);
 }
 
+bool Simulation::nonFiniteOnAnyRank() const {
+  const bool here = firstNonFinite(ps_) >= 0;
+  return decomposition_ ? decomposition_->comm().any(here) : here;
+}
+
 long firstNonFinite(const ParticleSet& ps) {
   for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.isGhost(i)) continue;  // its owner checks it
     const double s = ps.x[i] + ps.z[i] + ps.vx[i] + ps.vz[i] + ps.rho[i] + ps.p[i] + ps.mu[i] + ps.ax[i] + ps.az[i] +
                      ps.drho[i];
     if (!std::isfinite(s)) return static_cast<long>(i);

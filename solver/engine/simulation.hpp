@@ -28,7 +28,7 @@ class Simulation {
 
   /// Rates (ax, az, drho) for the current positions at time t: kinematics, neighbour search,
   /// closures, boundary, forces. With `checkEach`, returns the name of the first effect after
-  /// which some particle holds a non-finite value (the watchdog's diagnosis), else "".
+  /// which some particle (of any rank) holds a non-finite value (the watchdog's diagnosis), else "".
   /// The neighbour list of an earlier evaluation is kept where its skin still covers the motion (see
   /// NeighbourList); the results do not depend on when it was built (see Neighbours).
   std::string evaluate(double t, double dt, bool checkEach = false);
@@ -78,6 +78,9 @@ class Simulation {
 
  private:
   void runStage(Stage stage, StepContext& ctx, bool checkEach, std::string& culprit);
+  /// Whether some particle of some rank holds a non-finite state or rate (collective on several ranks:
+  /// every rank names the same effect).
+  bool nonFiniteOnAnyRank() const;
   /// The Force stage: body forces, then the pair terms that any effect offers, fused or one by one.
   void runForces(StepContext& ctx, bool checkEach, std::string& culprit);
 
@@ -101,7 +104,7 @@ class Simulation {
   Ranks ranks_;                                   // what the effects see of them
 };
 
-/// Index of the first particle with a non-finite state or rate, or -1.
+/// Index of the first particle (not a ghost) with a non-finite state or rate, or -1.
 long firstNonFinite(const ParticleSet& ps);
 
 }  // namespace sedsph

@@ -334,25 +334,79 @@ class Runner {
   int failDistributed(double tStart, double dt) {
     const std::optional<WatchdogFailure> f = watchdog_.check(sim_);
     const int writer = comm_.firstRankWith(f.has_value());
-    std::string text;
+    sim_.evaluateOutput(st_.time);  // the offenders' fields (each rank its own)
+    std::ostringstream os;
+    std::string offenders;
     if (comm_.rank() == writer) {
-      std::ostringstream os;
       os << "unstable at step " << st_.step << ", t = " << st_.time << " s (the step from t = " << tStart
          << " s with dt = " << dt << " s), on rank " << writer << " of " << comm_.size() << ": "
-         << Watchdog::describe(sim_, *f) << "on several ranks the offenders' file and the replay that names an "
-         << "effect are not written yet (rerun on one rank for them)";
-      text = os.str();
+         << Watchdog::describe(sim_, *f);
+      try {  // the offenders this rank found and their neighbours (ghosts included), as on one rank
+        createDirectories(dir_ + "/failure");
+        writeOffenders(*f);
+        offenders = "; the offenders and their neighbours are in " + dir_ + "/failure/offenders.vtu";
+      } catch (const std::exception& e) {
+        offenders = "; the offenders could not be written (" + std::string(e.what()) + ")";
+      }
     }
-    text = comm_.broadcast(text, writer);
+    // The replay of the step's first evaluation on every rank (a collective evaluation), unless a rank's
+    // particles changed after the step (inflow, outflow, ghosts chosen again).
+    const bool replayed = !comm_.any(!pc_.restoreStart(sim_.particles()));
+    std::string culprit;
+    if (replayed) {
+      try {
+        culprit = sim_.evaluate(tStart, dt, true);  // every rank names the same effect
+      } catch (const std::runtime_error&) {  // every rank throws together (the ghosts' margin is reduced)
+      }
+    }
+    if (comm_.rank() == writer) {
+      os << replaySentence(replayed, culprit, tStart);
+      os << "the last good frame is ";
+    }
+    std::string text = comm_.broadcast(os.str(), writer);
+    offenders = comm_.broadcast(offenders, writer);
     totals_ = particleTotals(sim_);
     onRoot(false, [&] {  // rank 0 holds the frame list
-      text += "; the last good frame is " + (st_.frames.empty() ? std::string("(none)") : st_.frames.back().file);
+      std::ostringstream last;
+      last << (st_.frames.empty() ? "(none)" : st_.frames.back().file) << " at t = "
+           << (st_.frames.empty() ? 0.0 : st_.frames.back().time) << " s";
+      text += last.str() + offenders;
       createDirectories(dir_ + "/failure");
       writeFileAtomically(dir_ + "/failure/diagnosis.txt", text + "\n");
       writeSummary("failed", text);
       log_.line("sph-solve: " + text);
     });
     return kExitUnstable;
+  }
+
+  /// failure/offenders.vtu: the watchdog's offenders and their neighbours, every field in float64.
+  void writeOffenders(const WatchdogFailure& f) {
+    std::vector<std::size_t> subset = f.particles;
+    const Neighbours& nb = sim_.neighbours();
+    for (std::size_t i : f.particles)
+      if (i < nb.end.size())
+        for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) subset.push_back(nb.j[k]);
+    std::sort(subset.begin(), subset.end());
+    subset.erase(std::unique(subset.begin(), subset.end()), subset.end());
+    const Scene& s = sim_.scene();
+    FrameInfo info{st_.time, s.dr, s.h(), s.caseName, &sim_.phases(), sim_.outputFieldNames(), true, 1};
+    if (!subset.empty()) writeVtu(dir_ + "/failure/offenders.vtu", sim_.particles(), info, subset);
+  }
+
+  /// What the replay of the failed step's first evaluation found.
+  static std::string replaySentence(bool replayed, const std::string& culprit, double tStart) {
+    std::ostringstream os;
+    if (!replayed)
+      os << "the step's inflow or outflow changed the particles after it, so its first evaluation cannot be "
+            "replayed to name an effect.\n";
+    else if (!culprit.empty())
+      os << "replaying the step's first evaluation from t = " << tStart << " s: effect '" << culprit
+         << "' is the first to produce a non-finite value.\n";
+    else
+      os << "replaying the step's first evaluation from t = " << tStart
+         << " s: every effect gives finite values, so the instability grew within the step (check the time-step "
+            "limits and the effect parameters).\n";
+    return os.str();
   }
 
   /// The run state a checkpoint holds: with the cost so far.
@@ -419,29 +473,11 @@ class Runner {
        << " s with dt = " << dt << " s): " << Watchdog::describe(sim_, *f);
     if (!exception.empty()) os << "  (" << exception << ")\n";
     createDirectories(dir_ + "/failure");
-    std::vector<std::size_t> subset = f->particles;
-    const Neighbours& nb = sim_.neighbours();
-    for (std::size_t i : f->particles)
-      if (i < nb.end.size())
-        for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) subset.push_back(nb.j[k]);
-    std::sort(subset.begin(), subset.end());
-    subset.erase(std::unique(subset.begin(), subset.end()), subset.end());
-    const Scene& s = sim_.scene();
-    FrameInfo info{st_.time, s.dr, s.h(), s.caseName, &sim_.phases(), sim_.outputFieldNames(), true, 1};
     sim_.evaluateOutput(st_.time);
-    if (!subset.empty()) writeVtu(dir_ + "/failure/offenders.vtu", ps, info, subset);
+    writeOffenders(*f);
     const bool replayed = pc_.restoreStart(ps);
     const std::string culprit = replayed ? sim_.evaluate(tStart, dt, true) : "";
-    if (!replayed)
-      os << "the step's inflow or outflow changed the particles after it, so its first evaluation cannot be "
-            "replayed to name an effect.\n";
-    else if (!culprit.empty())
-      os << "replaying the step's first evaluation from t = " << tStart << " s: effect '" << culprit
-         << "' is the first to produce a non-finite value.\n";
-    else
-      os << "replaying the step's first evaluation from t = " << tStart
-         << " s: every effect gives finite values, so the instability grew within the step (check the time-step "
-            "limits and the effect parameters).\n";
+    os << replaySentence(replayed, culprit, tStart);
     os << "the last good frame is " << (st_.frames.empty() ? "(none)" : st_.frames.back().file) << " at t = "
        << (st_.frames.empty() ? 0.0 : st_.frames.back().time) << " s; the offenders and their neighbours are in "
        << dir_ << "/failure/offenders.vtu";

@@ -28,6 +28,8 @@
 namespace sedsph::test {
 namespace {
 
+std::map<long, std::vector<double>> particlesById(const std::string& file);
+
 /// mpirun -np N sph-solve ARGS (stdout and stderr).
 Result solveOnRanks(int ranks, const std::vector<std::string>& args) {
   std::string cmd = std::string(MPIEXEC_EXE) + " --oversubscribe" + (geteuid() == 0 ? " --allow-run-as-root" : "") +
@@ -167,6 +169,16 @@ TEST(Ranks, AnUnstableRunStopsEveryRankWithOneDiagnosisNamingTheRank) {
   const std::string diagnosis = readText(dir + "/two/failure/diagnosis.txt");
   EXPECT_NE(diagnosis.find("density outside the phase's bound"), std::string::npos) << diagnosis;
   EXPECT_NE(diagnosis.find(" of 2: "), std::string::npos) << "the diagnosis names the rank:\n" << diagnosis;
+  // The replay of the step's first evaluation, over the ranks, finds what it finds on one rank; the
+  // offenders are written.
+  const auto replay = [](const std::string& text) {
+    const std::size_t at = text.find("replaying the step's first evaluation");
+    return at == std::string::npos ? std::string() : text.substr(at, text.find('\n', at) - at);
+  };
+  const std::string alone = readText(dir + "/one/failure/diagnosis.txt");
+  ASSERT_FALSE(replay(alone).empty()) << alone;
+  EXPECT_EQ(replay(diagnosis), replay(alone)) << diagnosis;
+  EXPECT_FALSE(particlesById(dir + "/two/failure/offenders.vtu").empty()) << diagnosis;
   EXPECT_EQ(failedStep(diagnosis), failedStep(readText(dir + "/one/failure/diagnosis.txt")))
       << "the same step fails on one rank and on two";
   EXPECT_NE(readText(dir + "/two/summary.json").find("\"status\": \"failed\""), std::string::npos);
