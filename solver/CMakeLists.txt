@@ -97,6 +97,7 @@ target_link_libraries(sedsph_integrate PUBLIC sedsph_engine)
 sedsph_layer(run
   run/checkpoint.cpp
   run/checkpoint_parts.cpp
+  run/failure_report.cpp
   run/frame_pieces.cpp
   run/run_dir.cpp
   run/run_log.cpp

@@ -12,6 +12,7 @@
 #include <istream>
 #include <limits>
 #include <ostream>
+#include <vector>
 
 #include "effects/registry.hpp"
 
@@ -41,11 +42,12 @@ class CrossingEvent final : public Effect {
     if (time_ >= 0.0) return;
     if (q_.minimum > 0.0) return discharge(ctx);
     const ParticleSet& ps = ctx.ps;
-    std::vector<Ranks::Keyed> past;
+    entries_.clear();
     for (std::size_t i = 0; i < ps.size(); ++i)
-      if (watched(ps, i) && ps.x[i] >= x_) past.push_back({ctx.ranks().key(i), ps.m[i] / ps.rho[i], 0.0});
+      if (watched(ps, i) && ps.x[i] >= x_) entries_.push_back({ctx.ranks().key(i), ps.m[i] / ps.rho[i], 0.0});
+    ctx.ranks().inKeyOrder(entries_);
     double area = 0.0;  // m^2, summed in the order of one rank's storage
-    for (const auto& e : ctx.ranks().inKeyOrder(past)) {
+    for (const auto& e : entries_) {
       area += e.a;
       if (area >= minArea_) {
         time_ = ctx.t;
@@ -77,12 +79,13 @@ class CrossingEvent final : public Effect {
   /// averaging time (weight 1 - exp(-dt / T): the same mean for steps of any length).
   void discharge(const StepContext& ctx) {
     const ParticleSet& ps = ctx.ps;
-    std::vector<Ranks::Keyed> band;
+    entries_.clear();
     for (std::size_t i = 0; i < ps.size(); ++i)
       if (watched(ps, i) && ps.x[i] >= q_.from && ps.x[i] < x_)
-        band.push_back({ctx.ranks().key(i), ps.vx[i] * ps.m[i] / ps.rho[i], 0.0});
+        entries_.push_back({ctx.ranks().key(i), ps.vx[i] * ps.m[i] / ps.rho[i], 0.0});
+    ctx.ranks().inKeyOrder(entries_);
     double flux = 0.0;  // m^3/s per unit width, over the band, in the order of one rank's storage
-    for (const auto& e : ctx.ranks().inKeyOrder(band)) flux += e.a;
+    for (const auto& e : entries_) flux += e.a;
     mean_ += (flux / (x_ - q_.from) - mean_) * -std::expm1(-ctx.dt / q_.averaging);
     if (mean_ >= q_.minimum) time_ = ctx.t;
   }
@@ -93,6 +96,7 @@ class CrossingEvent final : public Effect {
   DischargeRule q_;
   double time_ = -1.0;  // s; -1 until it happens
   double mean_ = 0.0;   // m^2/s per unit width, the running mean of the band's discharge
+  std::vector<Ranks::Keyed> entries_;  // this step's watched particles: key, area or discharge (reused)
 };
 
 }  // namespace

@@ -58,7 +58,8 @@ class Inflow final : public Effect {
       }
     }
     // The same sum on every rank, in the order of one rank's storage.
-    for (const auto& e : ctx.ranks().inKeyOrder(entered_)) massIn_ += e.a;
+    ctx.ranks().inKeyOrder(entered_);
+    for (const auto& e : entered_) massIn_ += e.a;
     // Every rank adds the columns (the same ids on every rank); the one whose slab holds them keeps them.
     if (!flowing) return;
     upstream_ += velocity_ * ctx.dt;

@@ -31,8 +31,10 @@ class Outflow final : public Effect {
       gone_.push_back({ctx.ranks().key(i), ps.m[i], static_cast<double>(ps.phase[i])});
     }
     // Per phase, the same sum on every rank, in the order of one rank's storage.
-    for (const auto& g : ctx.ranks().inKeyOrder(gone_)) massOut_[static_cast<std::size_t>(g.b)] += g.a;
-    ctx.ranks().removeIf(ps, remove_, !gone_.empty());
+    const bool anyHere = !gone_.empty();
+    ctx.ranks().inKeyOrder(gone_);
+    for (const auto& g : gone_) massOut_[static_cast<std::size_t>(g.b)] += g.a;
+    ctx.ranks().removeIf(ps, remove_, anyHere);
   }
 
   void save(std::ostream& os) const override {

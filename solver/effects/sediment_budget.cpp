@@ -27,7 +27,8 @@ class SedimentBudget final : public Effect {
       areas.push_back({ranks.key(i), ps.m[i] / rho0_[ps.phase[i]], ps.x[i] >= depositFromX_ ? 1.0 : 0.0});
     }
     double total = 0.0, deposit = 0.0;  // m^2, summed in the order of one rank's storage
-    for (const auto& e : ranks.inKeyOrder(areas)) {
+    ranks.inKeyOrder(areas);
+    for (const auto& e : areas) {
       total += e.a;
       if (e.b > 0.0) deposit += e.a;
     }

@@ -19,9 +19,11 @@ class Ranks {
   bool distributed() const { return d_ != nullptr; }
   /// The order key of particle i: its index in one rank's storage.
   std::uint64_t key(std::size_t i) const { return d_ ? d_->key(i) : i; }
-  /// Entries of this rank's owned particles (made in storage order) with every other rank's, by key: a sum in
-  /// this order has the bits of one rank's sum over its storage. One rank: `mine` as it is.
-  std::vector<Keyed> inKeyOrder(std::vector<Keyed> mine) const { return d_ ? d_->inKeyOrder(mine) : mine; }
+  /// Replaces the entries of this rank's owned particles (made in storage order) with every rank's, by key: a
+  /// sum in this order has the bits of one rank's sum over its storage. One rank: they stay as they are.
+  void inKeyOrder(std::vector<Keyed>& entries) const {
+    if (d_) entries = d_->inKeyOrder(entries);
+  }
   /// Removes the marked owned particles and their ghosts (ps.removeIf on one rank). Every rank calls it.
   void removeIf(ParticleSet& ps, const std::vector<std::uint8_t>& remove, bool anyHere) const {
     if (d_) return d_->removeIf(ps, remove);

@@ -14,6 +14,7 @@
 #include "integrate/predictor_corrector.hpp"
 #include "run/checkpoint.hpp"
 #include "run/checkpoint_parts.hpp"
+#include "run/failure_report.hpp"
 #include "run/frame_pieces.hpp"
 #include "durable_file.hpp"
 #include "io/vtu_writer.hpp"
@@ -343,7 +344,7 @@ class Runner {
          << Watchdog::describe(sim_, *f);
       try {  // the offenders this rank found and their neighbours (ghosts included), as on one rank
         createDirectories(dir_ + "/failure");
-        writeOffenders(*f);
+        writeOffenders(dir_ + "/failure/offenders.vtu", sim_, *f, st_.time);
         offenders = "; the offenders and their neighbours are in " + dir_ + "/failure/offenders.vtu";
       } catch (const std::exception& e) {
         offenders = "; the offenders could not be written (" + std::string(e.what()) + ")";
@@ -377,36 +378,6 @@ class Runner {
       log_.line("sph-solve: " + text);
     });
     return kExitUnstable;
-  }
-
-  /// failure/offenders.vtu: the watchdog's offenders and their neighbours, every field in float64.
-  void writeOffenders(const WatchdogFailure& f) {
-    std::vector<std::size_t> subset = f.particles;
-    const Neighbours& nb = sim_.neighbours();
-    for (std::size_t i : f.particles)
-      if (i < nb.end.size())
-        for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) subset.push_back(nb.j[k]);
-    std::sort(subset.begin(), subset.end());
-    subset.erase(std::unique(subset.begin(), subset.end()), subset.end());
-    const Scene& s = sim_.scene();
-    FrameInfo info{st_.time, s.dr, s.h(), s.caseName, &sim_.phases(), sim_.outputFieldNames(), true, 1};
-    if (!subset.empty()) writeVtu(dir_ + "/failure/offenders.vtu", sim_.particles(), info, subset);
-  }
-
-  /// What the replay of the failed step's first evaluation found.
-  static std::string replaySentence(bool replayed, const std::string& culprit, double tStart) {
-    std::ostringstream os;
-    if (!replayed)
-      os << "the step's inflow or outflow changed the particles after it, so its first evaluation cannot be "
-            "replayed to name an effect.\n";
-    else if (!culprit.empty())
-      os << "replaying the step's first evaluation from t = " << tStart << " s: effect '" << culprit
-         << "' is the first to produce a non-finite value.\n";
-    else
-      os << "replaying the step's first evaluation from t = " << tStart
-         << " s: every effect gives finite values, so the instability grew within the step (check the time-step "
-            "limits and the effect parameters).\n";
-    return os.str();
   }
 
   /// The run state a checkpoint holds: with the cost so far.
@@ -474,7 +445,7 @@ class Runner {
     if (!exception.empty()) os << "  (" << exception << ")\n";
     createDirectories(dir_ + "/failure");
     sim_.evaluateOutput(st_.time);
-    writeOffenders(*f);
+    writeOffenders(dir_ + "/failure/offenders.vtu", sim_, *f, st_.time);
     const bool replayed = pc_.restoreStart(ps);
     const std::string culprit = replayed ? sim_.evaluate(tStart, dt, true) : "";
     os << replaySentence(replayed, culprit, tStart);

@@ -13,7 +13,8 @@ std::vector<double> massPerPhase(const Simulation& sim) {
   for (std::size_t i = 0; i < ps.size(); ++i)
     if (ps.isFluid(i) && !ps.isGhost(i)) fluid.push_back({sim.ranks().key(i), ps.m[i], static_cast<double>(ps.phase[i])});
   std::vector<double> mass(sim.phases().size(), 0.0);
-  for (const auto& e : sim.ranks().inKeyOrder(fluid)) mass[static_cast<std::size_t>(e.b)] += e.a;
+  sim.ranks().inKeyOrder(fluid);
+  for (const auto& e : fluid) mass[static_cast<std::size_t>(e.b)] += e.a;
   return mass;
 }
 
