@@ -11,6 +11,8 @@
 //   nn_hist_K         the share of fluid particles with s / dr in [K/10, (K+1)/10), K = 0..14, the last
 //                     bin also taking every s >= 1.4 dr (and particles with no neighbour within 1.5 dr):
 //                     the nearest-neighbour histogram of the report.
+// On several ranks every rank collects the fluid particles of all ranks in the order of one rank's storage
+// (a frame's positions, once per frame): the same search and the same sums as on one rank.
 // Parameters: none.
 #include <algorithm>
 #include <cmath>
@@ -18,6 +20,7 @@
 
 #include "core/cell_list.hpp"
 #include "effects/registry.hpp"
+#include "parallel/ranks.hpp"
 
 namespace sedsph {
 
@@ -41,14 +44,14 @@ class ParticlePairing final : public Effect {
   Stage stage() const override { return Stage::Diagnostic; }
   void apply(StepContext&) override {}
 
-  void frameValues(const ParticleSet& ps, const Ranks&, std::vector<std::pair<std::string, double>>& out) const override {
-    x_.clear();
-    z_.clear();
+  void frameValues(const ParticleSet& ps, const Ranks& ranks, std::vector<std::pair<std::string, double>>& out) const override {
+    fluid_.clear();
     for (std::size_t i = 0; i < ps.size(); ++i)
-      if (ps.isFluid(i)) {
-        x_.push_back(ps.x[i]);
-        z_.push_back(ps.z[i]);
-      }
+      if (ps.isFluid(i) && !ps.isGhost(i)) fluid_.push_back({ranks.key(i), ps.x[i], ps.z[i]});
+    ranks.inKeyOrder(fluid_);
+    x_.resize(fluid_.size());
+    z_.resize(fluid_.size());
+    for (std::size_t k = 0; k < fluid_.size(); ++k) x_[k] = fluid_[k].a, z_[k] = fluid_[k].b;
     const std::size_t n = x_.size();
     const double range = kRangeOverDr * dr_;
     nearest_.assign(n, range);
@@ -96,6 +99,7 @@ class ParticlePairing final : public Effect {
   double dr_;  // m
   Periodicity periodic_;
   // Scratch of one frame (frameValues is const: the effect holds no state of the run).
+  mutable std::vector<Ranks::Keyed> fluid_;
   mutable std::vector<double> x_, z_, nearest_;
   mutable CellList cells_;
 };

@@ -26,8 +26,10 @@
 // first order, phi_i += dr . grad phi_i (Lind et al. 2012, eq 14), grad phi_i = sum V_j (phi_j - phi_i) grad W
 // over fluid neighbours (the density over the particle's own phase): masses do not change.
 // Rigid or frozen grains, buffer and boundary particles are never shifted. Its own neighbour list, built at
-// the positions after the step: the shift is a function of the state alone (restart and thread count give
-// the same bytes; per-particle gathers).
+// the positions after the step: the shift is a function of the state alone (restart, thread and rank count
+// give the same bytes; per-particle gathers). On several ranks only owned particles are shifted, and the
+// ghosts first take their owners' state after the step: those near the slab's edge hold it already (their
+// rates are exact within the ghosts' margin), the exchange makes it so for every ghost a shift reads.
 // Parameters: `phases` (e.g. ["water"]), `reference_velocity` (m/s).
 #include <algorithm>
 #include <array>
@@ -64,6 +66,7 @@ class ParticleShifting final : public Effect {
   void apply(StepContext& ctx) override {
     ParticleSet& ps = ctx.ps;
     const Kernel& kernel = ctx.kernel;
+    ctx.ranks().refreshGhosts(ps);
     search_.build(ps, kernel, nb_, 0.0, 0.0, ctx.run.periodic);
     const std::size_t n = ps.size();
     const auto sn = static_cast<std::ptrdiff_t>(n);
@@ -94,7 +97,7 @@ class ParticleShifting final : public Effect {
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < sn; ++i) {
       const auto row = static_cast<std::size_t>(i);
-      if (!ps.isFluid(row) || ps.rigid[row] || !active_[ps.phase[row]] || density_[row] < kSplashNumberDensity) continue;
+      if (!ps.isFluid(row) || ps.isGhost(row) || ps.rigid[row] || !active_[ps.phase[row]] || density_[row] < kSplashNumberDensity) continue;
       double cx = 0.0, cz = 0.0, ix = 0.0, iz = 0.0, rx = 0.0, rz = 0.0;
       double nx = selfW * normal_[row][0], nz = selfW * normal_[row][1];  // the smoothed outward normal
       double ux = 0.0, uz = 0.0, wx = 0.0, wz = 0.0;  // grad vx, grad vz (x and z components of each)

@@ -25,12 +25,14 @@ NeighbourList::Policy neighbourPolicy(const Scene& s, const RunConstants& run) {
 }
 
 /// Effects that run on several ranks: those local to a particle and its neighbours within one evaluation,
-/// and those whose global sums, columns or recycling go through the Ranks (docs/parallel.md). The others
-/// (shifting, settling, pairing) are not distributed yet.
-constexpr std::array<std::string_view, 15> kDistributedEffects = {
+/// those whose global sums, columns or recycling go through the Ranks, and the shifting, which has the ghosts
+/// take their owners' state after the step (docs/parallel.md). A new effect runs on one rank until it is
+/// listed here.
+constexpr std::array<std::string_view, 17> kDistributedEffects = {
     "tait_eos",          "continuity",   "pressure_gradient", "laminar_viscosity",    "gravity",
     "wall_boundary",     "density_diffusion", "free_surface", "gate",              "artificial_viscosity",
-    "sps_turbulence",    "bingham_sediment",  "inflow",       "outflow",           "crossing_event"};
+    "sps_turbulence",    "bingham_sediment",  "inflow",       "outflow",           "crossing_event",
+    "settling",          "particle_shifting"};
 /// How many list radii an owned particle's rates reach in one evaluation: the wall values from the fluid
 /// (1), the velocity gradient with them (2), the stresses of the neighbours read by the pair terms (3), one
 /// more for the density diffusion's gradient. Dimensionless.

@@ -334,6 +334,12 @@ void Decomposition::settle(ParticleSet& ps) {
   }
 }
 
+void Decomposition::current(ParticleSet& ps) {
+  adopt(ps);
+  if (changed_) return settle(ps);
+  refresh(ps);
+}
+
 std::vector<Decomposition::Keyed> Decomposition::inKeyOrder(const std::vector<Keyed>& mine) const {
   std::vector<double> packed;
   for (const Keyed& e : mine) packed.insert(packed.end(), {static_cast<double>(e.key), e.a, e.b});

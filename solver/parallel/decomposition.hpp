@@ -48,6 +48,10 @@ class Decomposition {
   void removeIf(ParticleSet& ps, const std::vector<std::uint8_t>& remove);
   /// After the post-step effects: the ghosts chosen again if particles were added or removed.
   void settle(ParticleSet& ps);
+  /// Within the post-step effects, for one that reads its neighbours' state after the step: the ghosts take
+  /// their owners' present state (chosen again if particles were added or removed, else refreshed).
+  /// Collective.
+  void current(ParticleSet& ps);
 
   /// A value of an owned particle, with its order key; inKeyOrder gives every rank all ranks' entries.
   struct Keyed {

@@ -29,6 +29,11 @@ class Ranks {
     if (d_) return d_->removeIf(ps, remove);
     if (anyHere) ps.removeIf(remove);
   }
+  /// Ghosts with their owners' present state, for a post-step effect that reads its neighbours after the
+  /// step moved them (one rank: nothing to do). Every rank calls it.
+  void refreshGhosts(ParticleSet& ps) const {
+    if (d_) d_->current(ps);
+  }
   Decomposition* decomposition() const { return d_; }
 
  private:

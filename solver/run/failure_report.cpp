@@ -24,8 +24,8 @@ void writeOffenders(const std::string& path, const Simulation& sim, const Watchd
 std::string replaySentence(bool replayed, const std::string& culprit, double tStart) {
   std::ostringstream os;
   if (!replayed)
-    os << "the step's inflow or outflow changed the particles after it, so its first evaluation cannot be "
-          "replayed to name an effect.\n";
+    os << "the particles changed after the step (the inflow or outflow, or on several ranks the ghosts chosen "
+          "again), so its first evaluation cannot be replayed to name an effect.\n";
   else if (!culprit.empty())
     os << "replaying the step's first evaluation from t = " << tStart << " s: effect '" << culprit
        << "' is the first to produce a non-finite value.\n";

@@ -1,8 +1,9 @@
-// Runs on several MPI ranks give the frames of one rank, byte for byte (docs/parallel.md): the hydrostatic
-// tank and the wet dam break with its gate, on 2 and 3 ranks (oversubscribed on this 2-core machine), with
-// particles crossing the slabs' edges and the ghosts chosen again on the way; a run killed on 2 ranks and
-// resumed on 3; an unstable run stopped on every rank with one diagnosis; and what is not distributed yet is
-// refused, naming it. Label mpi; skipped with a message in a build without MPI.
+// Runs on several MPI ranks give the frames of one rank, byte for byte (docs/parallel.md): the settled
+// hydrostatic tank and the wet dam break with its gate (also shifted, with its pairing measure), on 2 and 3
+// ranks (oversubscribed on this 2-core machine), with particles crossing the slabs' edges and the ghosts
+// chosen again on the way; runs killed on 2 ranks and resumed on 2 (the same bytes), on 3 and on one; an
+// unstable run stopped on every rank with one diagnosis; and what is not distributed yet is refused, naming
+// it. Label mpi; skipped with a message in a build without MPI.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -88,14 +89,36 @@ TEST(Ranks, GhostsChosenAgainAsParticlesMoveGiveTheFramesOfOneRank) {
   expectSameFramesOnRanks("mpi_unsorted", scene, "0.2", false, 4);
 }
 
-TEST(Ranks, TheHydrostaticTankGivesTheFramesOfOneRank) {
+/// What the effects recorded with the frames: summary.json's "frame_values" ("" if absent).
+std::string frameValues(const std::string& summary) {
+  const std::size_t from = summary.find("\"frame_values\"");
+  return from == std::string::npos ? std::string() : summary.substr(from, summary.find(']', from) - from);
+}
+
+TEST(Ranks, TheShiftedWetDamBreakAndItsPairingGiveTheResultsOfOneRank) {
+  // Particle shifting reads its neighbours after the step (the ghosts take their owners' state after it
+  // first); the pairing diagnostic searches every rank's fluid particles in one rank's order.
+  const std::string dir = scratchDir("mpi_shifted_scene");
+  const std::string scene = variant(dir, "shifted.toml", source("cases/dam_break_wet/d38_gate_from_rest_coarse.toml"),
+                                    "[effects.particle_shifting]\nphases = [\"water\"]\n");
+  std::vector<std::string> dirs;
+  expectSameFramesOnRanks("mpi_shifted", scene, "0.15", true, 100, &dirs);
+  if (dirs.size() != 3u) return;  // skipped, or failed above
+  const std::string one = readText(dirs[0] + "/summary.json");
+  ASSERT_NE(frameValues(one).find("paired_share"), std::string::npos) << one;
+  for (std::size_t k = 1; k < dirs.size(); ++k)
+    EXPECT_EQ(frameValues(readText(dirs[k] + "/summary.json")), frameValues(one)) << dirs[k];
+}
+
+TEST(Ranks, TheSettledHydrostaticTankGivesTheFramesOfOneRank) {
   // At rest the particles hardly move: migrations come from the settling of the first steps, if any; the
-  // check of the frames is the point here.
+  // check of the frames is the point here, with the settling phase (to 0.3 s) damping owned particles and
+  // ghosts alike, and after it.
   if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
-  const std::string scene = source("cases/hydrostatic_tank/scene.toml");
+  const std::string scene = source("cases/hydrostatic_tank/settled.toml");
   const std::string one = scratchDir("mpi_tank_1"), three = scratchDir("mpi_tank_3");
-  ASSERT_EQ(solve({scene, "--out", one, "--overwrite", "--quiet", "--threads", "1", "--end", "0.3"}).exitCode, 0);
-  const Result r = solveOnRanks(3, {scene, "--out", three, "--overwrite", "--quiet", "--threads", "1", "--end", "0.3"});
+  ASSERT_EQ(solve({scene, "--out", one, "--overwrite", "--quiet", "--threads", "1", "--end", "0.35"}).exitCode, 0);
+  const Result r = solveOnRanks(3, {scene, "--out", three, "--overwrite", "--quiet", "--threads", "1", "--end", "0.35"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const auto a = framesOf(one), b = framesOf(three);
   ASSERT_EQ(a.size(), b.size());
@@ -103,12 +126,13 @@ TEST(Ranks, TheHydrostaticTankGivesTheFramesOfOneRank) {
 }
 
 TEST(Ranks, WhatIsNotDistributedYetIsRefusedByName) {
+  // A periodic x would need ghosts across the seam (docs/parallel.md); the Bingham channel is 0.02 m long.
   if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
   const std::string dir = scratchDir("mpi_refused");
-  const Result r = solveOnRanks(2, {source("cases/hydrostatic_tank/settled.toml"), "--out", dir + "/run", "--quiet"});
+  const Result r = solveOnRanks(2, {source("cases/bingham_poiseuille/scene.toml"), "--out", dir + "/run", "--quiet"});
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("effect 'settling' does not run on several MPI ranks yet"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("bingham_sediment"), std::string::npos) << "the message lists what may run:\n" << r.output;
+  EXPECT_NE(r.output.find("periodic_x"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("a periodic domain does not run on several MPI ranks yet"), std::string::npos) << r.output;
   EXPECT_FALSE(std::ifstream(dir + "/run/particles.pvd").good()) << "nothing is written for a refused run";
 }
 
@@ -133,10 +157,6 @@ TEST(Ranks, TheBreachWithItsInflowOutflowAndSedimentGivesTheFramesOfOneRank) {
   // The sums over the ranks, in the order of one rank: the masses in and out, and per frame the detached
   // grains and the sediment budget.
   const std::string one = readText(dirs[0] + "/summary.json");
-  const auto frameValues = [](const std::string& summary) {
-    const std::size_t from = summary.find("\"frame_values\"");
-    return from == std::string::npos ? std::string() : summary.substr(from, summary.find(']', from) - from);
-  };
   ASSERT_NE(frameValues(one).find("detached_grains"), std::string::npos) << one;
   for (std::size_t k = 1; k < dirs.size(); ++k) {
     const std::string got = readText(dirs[k] + "/summary.json");
@@ -264,33 +284,54 @@ std::map<long, std::vector<double>> particlesById(const std::string& file) {
   return out;
 }
 
-TEST(Ranks, FramesAndCheckpointsInPiecesHoldTheParticlesOfOneRankAndResumeOnAnotherRankCount) {
+/// The bytes of every file in dir/frames and of dir/particles.pvd, by name.
+std::map<std::string, std::string> frameFiles(const std::string& dir) {
+  std::map<std::string, std::string> out{{"particles.pvd", readText(dir + "/particles.pvd")}};
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/frames"))
+    out[e.path().filename().string()] = readText(e.path().string());
+  return out;
+}
+
+TEST(Ranks, FramesAndCheckpointsInPiecesResumeWithTheirBytesOnTheSameRankCountAndRedistributeOnAnother) {
   // gather_below = 0: every frame a .pvtu with one piece per rank, every checkpoint a manifest and one part
-  // per rank. Killed on 2 ranks, resumed on 3 from the parts; each frame holds the particles of one
-  // uninterrupted rank, every value the same (pieces are in id order within a rank, so the bytes differ).
+  // per rank. Killed on 2 ranks and resumed on 2: every piece, .pvtu and the .pvd are the bytes of an
+  // uninterrupted run on 2 ranks. Then continued on 3 ranks from the parts of 2, and on one from the parts
+  // of 3: each frame holds the particles of one uninterrupted rank, every value the same (pieces are in id
+  // order within a rank, so the bytes of the pieces differ from those of a whole frame).
   if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
   const std::string scenes = scratchDir("mpi_pieces_scene");
   const std::string scene = variant(scenes, "pieces.toml", source("cases/dam_break_wet/d38_gate_from_rest_coarse.toml"),
                                     "[output]\ngather_below = 0\n");
-  const std::string one = scratchDir("mpi_pieces_1"), dir = scratchDir("mpi_pieces_n") + "/run";
-  ASSERT_EQ(solve({scene, "--out", one, "--overwrite", "--quiet", "--threads", "1", "--end", "0.2"}).exitCode, 0);
+  const std::string one = scratchDir("mpi_pieces_1"), two = scratchDir("mpi_pieces_2");
+  const std::string dir = scratchDir("mpi_pieces_n") + "/run";
+  ASSERT_EQ(solve({scene, "--out", one, "--overwrite", "--quiet", "--threads", "1", "--end", "0.25"}).exitCode, 0);
+  const Result whole = solveOnRanks(2, {scene, "--out", two, "--overwrite", "--quiet", "--threads", "1", "--end", "0.2"});
+  ASSERT_EQ(whole.exitCode, 0) << whole.output;
   ASSERT_TRUE(killedOnTwoRanks(scene, dir, ".pvtu"));
-  const Result r = solveOnRanks(3, {scene, "--restart", dir, "--quiet", "--threads", "1", "--end", "0.2"});
+  const Result same = solveOnRanks(2, {scene, "--restart", dir, "--quiet", "--threads", "1", "--end", "0.2"});
+  ASSERT_EQ(same.exitCode, 0) << same.output;
+  const auto want = frameFiles(two), got = frameFiles(dir);
+  EXPECT_EQ(got.size(), want.size());
+  for (const auto& [name, bytes] : want) {
+    const auto at = got.find(name);
+    EXPECT_TRUE(at != got.end() && at->second == bytes) << name << " of the resumed run differs from " << two;
+  }
+  const Result r = solveOnRanks(3, {scene, "--restart", dir, "--quiet", "--threads", "1", "--end", "0.25"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const std::string log = readText(dir + "/log.txt");
   EXPECT_NE(log.find("(in the parts of 2 ranks)"), std::string::npos) << log;
   EXPECT_NE(log.find("on 3 MPI ranks: the particles redistributed"), std::string::npos) << log;
-  EXPECT_TRUE(std::ifstream(dir + "/frames/frame_000010_r2.vtu").good()) << "3 pieces after the restart";
+  EXPECT_TRUE(std::ifstream(dir + "/frames/frame_000025_r2.vtu").good()) << "3 pieces after the restart";
   const auto a = framesOf(one), b = framesOf(dir);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t k = 0; k < a.size(); ++k) {
     ASSERT_EQ(b[k].substr(b[k].size() - 5), ".pvtu") << b[k];
-    const auto want = particlesById(a[k]), got = particlesById(b[k]);
-    ASSERT_FALSE(want.empty()) << a[k];
-    EXPECT_TRUE(got == want) << b[k] << " holds other particles or values than " << a[k];
+    const auto mine = particlesById(a[k]), theirs = particlesById(b[k]);
+    ASSERT_FALSE(mine.empty()) << a[k];
+    EXPECT_TRUE(theirs == mine) << b[k] << " holds other particles or values than " << a[k];
   }
   // One rank resumes from parts too: the newest checkpoint is a manifest.
-  const Result single = solve({scene, "--restart", dir, "--quiet", "--threads", "1", "--end", "0.25"});
+  const Result single = solve({scene, "--restart", dir, "--quiet", "--threads", "1", "--end", "0.27"});
   ASSERT_EQ(single.exitCode, 0) << single.output;
   EXPECT_NE(readText(dir + "/log.txt").find("(in the parts of 3 ranks)"), std::string::npos);
 }
