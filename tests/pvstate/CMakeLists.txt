@@ -57,3 +57,29 @@ pvstate_test(no_frame_data pvstate_frames_missing phases ${PVSTATE_SCRATCH}/fram
              --expect fail --message "found no points")
 pvstate_test(time_outside_run pvstate_run phases ${PVSTATE_RUN} ${PVSTATE_SCRATCH}/none.png
              --expect fail --message "no frame at t = 5 s" -- --time 5)
+
+# The frames in pieces of a run on 2 MPI ranks ([output] gather_below = 0: a .pvtu per frame and one piece
+# per rank) read as the whole frames: the same free surface as the single-rank fixture's, data line for data
+# line, and the states render them (labels pvstate and mpi).
+if(SEDSPH_HAVE_MPI)
+  set(PVSTATE_PIECES ${PVSTATE_SCRATCH}/d38_pieces)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/d38_pieces.toml
+       "base = \"${PROJECT_SOURCE_DIR}/cases/dam_break_wet/d38_coarse.toml\"\n[output]\ngather_below = 0\n")
+  add_test(NAME pvstate.pieces_run COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:sph-solve>
+           ${CMAKE_CURRENT_BINARY_DIR}/d38_pieces.toml --out ${PVSTATE_PIECES} --end 0.2 --overwrite --quiet --threads 1)
+  # CI runs as root, which OpenMPI refuses unless told.
+  set_tests_properties(pvstate.pieces_run PROPERTIES FIXTURES_SETUP pvstate_pieces LABELS "pvstate;mpi"
+                       ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  add_test(NAME pvstate.pieces_extract COMMAND $<TARGET_FILE:extract-profile> ${PVSTATE_PIECES}
+           --curve free-surface --times 0.156)
+  set_tests_properties(pvstate.pieces_extract PROPERTIES FIXTURES_REQUIRED pvstate_pieces
+                       FIXTURES_SETUP pvstate_pieces_curve LABELS "pvstate;mpi")
+  add_test(NAME pvstate.pieces_same_curve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/same_curve.py
+           ${PVSTATE_PIECES}/extract/free-surface.csv ${PVSTATE_RUN}/extract/free-surface.csv)
+  set_tests_properties(pvstate.pieces_same_curve PROPERTIES FIXTURES_REQUIRED "pvstate_pieces_curve;pvstate_curve"
+                       LABELS "pvstate;mpi")
+  pvstate_test(pieces_phases pvstate_pieces phases ${PVSTATE_PIECES} ${PVSTATE_SCRATCH}/pieces_phases.png -- --time 0.156)
+  pvstate_test(pieces_profiles pvstate_pieces_curve profiles ${PVSTATE_PIECES} ${PVSTATE_SCRATCH}/pieces_profiles.png
+               -- --time 0.156)
+  set_tests_properties(pvstate.pieces_phases pvstate.pieces_profiles PROPERTIES LABELS "pvstate;mpi")
+endif()
