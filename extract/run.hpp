@@ -24,7 +24,8 @@ struct RunSummary {
   double wallSeconds = 0.0;        // s
   std::int64_t steps = 0;
   std::int64_t particles = 0;      // particles.total
-  int threads = 0;
+  int threads = 0;                 // OpenMP threads of each rank
+  int ranks = 1;                   // MPI ranks (summaries before 2026-12-23 have none: 1)
   std::map<std::string, double> events;   // named times, s
 };
 

@@ -25,6 +25,7 @@ RunSummary readSummary(const std::filesystem::path& file) {
   s.wallSeconds = root.get("wall_seconds", 0.0).asDouble();
   s.steps = root.get("steps", 0).asInt64();
   s.threads = root.get("threads", 0).asInt();
+  s.ranks = root.get("ranks", 1).asInt();
   const Json::Value& particles = root["particles"];
   if (particles.isObject()) s.particles = particles.get("total", 0).asInt64();
   const Json::Value& events = root["events"];

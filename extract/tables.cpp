@@ -39,16 +39,21 @@ double order(const ErrorTable& t, std::size_t row, std::size_t k) {
 }
 std::string cell(double v) { return std::isnan(v) ? "-" : formatFixed(v, kTableDecimals); }
 
-/// The cost lines: label, then one value per run.
+/// The cost lines: label, then one value per run; the MPI ranks only when a run had more than one (its
+/// threads are those of each rank).
 std::vector<std::pair<std::string, std::vector<std::string>>> costRows(const ErrorTable& t) {
   std::vector<std::pair<std::string, std::vector<std::string>>> rows = {
-      {"cost: particles", {}}, {"cost: steps", {}}, {"cost: wall s", {}}, {"cost: threads", {}}};
+      {"cost: particles", {}}, {"cost: steps", {}}, {"cost: wall s", {}}, {"cost: threads", {}}, {"cost: ranks", {}}};
+  bool ranks = false;
   for (const auto& r : t.runs) {
     rows[0].second.push_back(std::to_string(r.cost.particles));
     rows[1].second.push_back(std::to_string(r.cost.steps));
     rows[2].second.push_back(formatNumber(r.cost.wallSeconds, 4));
     rows[3].second.push_back(std::to_string(r.cost.threads));
+    rows[4].second.push_back(std::to_string(r.cost.ranks));
+    ranks = ranks || r.cost.ranks > 1;
   }
+  if (!ranks) rows.pop_back();
   return rows;
 }
 

@@ -407,7 +407,7 @@ class Runner {
   }
 
   void writeSummary(const std::string& status, const std::string& failure = "") {
-    SummaryContext c{status, threads_, wallSeconds(), endTime_, failure, effectSeconds(),
+    SummaryContext c{status, threads_, comm_.size(), wallSeconds(), endTime_, failure, effectSeconds(),
                      neighbourSeconds(), neighbourBuilds(), choice_.stepsOnOne(), totals_};
     writeFileAtomically(dir_ + "/summary.json", summaryJson(sim_, st_, c));
   }

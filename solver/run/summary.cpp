@@ -61,7 +61,7 @@ std::string summaryJson(const Simulation& sim, const RunState& st, const Summary
   j.beginObject();
   j.value("status", c.status).value("case", s.caseName).value("scene", s.path).value("title", s.title);
   j.value("dr", s.dr).value("h", s.h()).value("kernel", kernelName(s.kernel)).value("c0", sim.constants().c0);
-  j.value("threads", c.threads).value("steps", st.step).value("time", st.time).value("time_end", c.timeEnd);
+  j.value("threads", c.threads).value("ranks", c.ranks).value("steps", st.step).value("time", st.time).value("time_end", c.timeEnd);
   j.value("steps_on_one_thread", c.stepsOnOneThread);
   j.value("wall_seconds", c.wallSeconds).value("frames", static_cast<long>(st.frames.size()));
 

@@ -29,7 +29,8 @@ ParticleTotals particleTotals(const Simulation& sim);
 
 struct SummaryContext {
   std::string status;  // running | complete | failed
-  int threads = 1;
+  int threads = 1;  // OpenMP threads of each rank
+  int ranks = 1;    // MPI ranks
   double wallSeconds = 0.0;
   double timeEnd = 0.0;
   std::string failure;  // diagnosis when failed

@@ -30,7 +30,7 @@ const double kOrderTolerance = std::log2((1.0 + kBiasBoundDr) / (1.0 - kBiasBoun
 double truth(double x) { return kMean + kAmplitude * std::sin(2.0 * M_PI * x / kWavelength); }
 
 std::filesystem::path makeRun(const std::filesystem::path& root, double dr, const std::string& status = "complete",
-                              const std::string& name = "") {
+                              const std::string& name = "", int ranks = 0) {
   std::vector<Frame> frames;
   for (const double t : kTimes) {
     Frame f = emptyFrame(dr, t);
@@ -42,6 +42,7 @@ std::filesystem::path makeRun(const std::filesystem::path& root, double dr, cons
   s.status = status;
   s.steps = static_cast<long>(1.0 / dr);
   s.wallSeconds = 0.01 / dr;
+  s.ranks = ranks;
   const auto dir = root / (name.empty() ? "dr" + formatNumber(dr) : name);
   writeRun(dir, frames, s);
   return dir;
@@ -89,6 +90,7 @@ TEST(ReportCli, Table1LayoutAgainstTheExperiment) {
   EXPECT_NE(md.find("H_ref = 0.2 m (test)"), std::string::npos);
   EXPECT_NE(md.find("| cost: steps | 50 | 100 | 200 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| cost: threads | 1 | 1 | 1 |"), std::string::npos);
+  EXPECT_EQ(md.find("cost: ranks"), std::string::npos) << "no run had several MPI ranks:\n" << md;
   for (const auto* file : {"table.csv", "table.tex", "norms.csv"}) EXPECT_TRUE(std::filesystem::exists(out / file));
   EXPECT_NE(readText((out / "table.tex").string()).find("\\multicolumn{3}{c}{approximate average error (\\%)}"),
             std::string::npos);
@@ -115,6 +117,23 @@ TEST(ReportCli, Table1LayoutAgainstTheExperiment) {
     }
     EXPECT_NE(md.find(expectedRow + " |"), std::string::npos) << expectedRow << "\n" << md;
   }
+}
+
+TEST(ReportCli, ARunOnSeveralRanksShowsItsRanksBesideItsThreads) {
+  // The finest run on 4 ranks, the middle one on one (its summary says so), the coarse one's summary
+  // older than the field (one rank).
+  const auto root = freshDirectory("report-ranks");
+  const std::vector<std::filesystem::path> runs = {makeRun(root, 0.02), makeRun(root, 0.01, "complete", "", 1),
+                                                   makeRun(root, 0.005, "complete", "", 4)};
+  const auto out = root / "report";
+  std::string args = "--runs";
+  for (const auto& r : runs) args += " '" + r.string() + "'";
+  const auto r = runCommand(EXTRACT_REPORT_EXE, args + " --experiment '" + makeExperiment(root).string() + "' --out '" +
+                                                    out.string() + "' --format md");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string md = readText((out / "table.md").string());
+  EXPECT_NE(md.find("| cost: threads | 1 | 1 | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| cost: ranks | 1 | 1 | 4 |"), std::string::npos) << md;
 }
 
 TEST(ReportCli, WithoutExperimentTheFinestRunIsTheLabelledReference) {

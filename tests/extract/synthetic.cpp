@@ -118,7 +118,8 @@ void writeRun(const std::filesystem::path& dir, const std::vector<Frame>& frames
   const Frame& last = frames.back();
   std::ofstream summary(dir / "summary.json");
   summary << "{\n  \"status\": \"" << s.status << "\", \"case\": \"synthetic\", \"dr\": " << last.dr
-          << ", \"threads\": " << s.threads << ", \"steps\": " << s.steps << ", \"time_end\": " << last.time
+          << ", \"threads\": " << s.threads << (s.ranks > 0 ? ", \"ranks\": " + std::to_string(s.ranks) : "")
+          << ", \"steps\": " << s.steps << ", \"time_end\": " << last.time
           << ", \"wall_seconds\": " << s.wallSeconds << ",\n  \"particles\": {\"total\": " << last.size()
           << "}, \"frames\": " << frames.size() << ",\n  \"events\": {" << s.events << "}\n}\n";
 }

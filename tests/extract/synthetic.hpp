@@ -35,6 +35,7 @@ struct SummaryFields {
   double wallSeconds = 1.5;
   long steps = 100;
   int threads = 1;
+  int ranks = 0;              // MPI ranks; 0: no "ranks" in the summary (one written before it had them)
   std::string events = "";   // JSON members, e.g. "\"overtopping_start\": 0.5"
 };
 
