@@ -2,6 +2,11 @@
 // One interface for every physical effect. A scene lists its effects by name; only those are built
 // and run. Effects keep no per-particle state outside the ParticleSet (they register fields in
 // ParticleSet::extra), so sorting and recycling cannot desynchronise them.
+// Every effect runs on several MPI ranks too (docs/parallel.md), where ps holds the rank's own particles
+// and its ghosts (ps.isGhost), in the order of one rank: a term over a particle's neighbours needs nothing
+// more; what an effect adds up over particles, or keeps of them, goes through ctx.ranks() (sums in key
+// order, removal across ranks), and a post-step effect that reads its neighbours after the step calls
+// ctx.ranks().refreshGhosts first. A new effect gets a scene in tests/mpi that runs it on 2 and 3 ranks.
 #include <iosfwd>
 #include <optional>
 #include <string>

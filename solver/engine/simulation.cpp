@@ -24,15 +24,6 @@ NeighbourList::Policy neighbourPolicy(const Scene& s, const RunConstants& run) {
           run.periodic};
 }
 
-/// Effects that run on several ranks: those local to a particle and its neighbours within one evaluation,
-/// those whose global sums, columns or recycling go through the Ranks, and the shifting, which has the ghosts
-/// take their owners' state after the step (docs/parallel.md). A new effect runs on one rank until it is
-/// listed here.
-constexpr std::array<std::string_view, 17> kDistributedEffects = {
-    "tait_eos",          "continuity",   "pressure_gradient", "laminar_viscosity",    "gravity",
-    "wall_boundary",     "density_diffusion", "free_surface", "gate",              "artificial_viscosity",
-    "sps_turbulence",    "bingham_sediment",  "inflow",       "outflow",           "crossing_event",
-    "settling",          "particle_shifting"};
 /// How many list radii an owned particle's rates reach in one evaluation: the wall values from the fluid
 /// (1), the velocity gradient with them (2), the stresses of the neighbours read by the pair terms (3), one
 /// more for the density diffusion's gradient. Dimensionless.
@@ -261,22 +252,12 @@ std::vector<EffectTiming> Simulation::timings() const {
 
 void Simulation::distribute(const Comm& comm) {
   if (!comm.distributed()) return;
-  const auto& supported = kDistributedEffects;
-  // Diagnostic effects measure the frames only, which rank 0 gathers whole: they run as on one rank.
-  for (const auto& e : effects_)
-    if (e->stage() != Stage::Diagnostic && std::find(supported.begin(), supported.end(), e->name()) == supported.end()) {
-      std::string list;
-      for (const auto& n : supported) list += (list.empty() ? "" : ", ") + std::string(n);
-      scene_.root.table("effects").fail("effect '" + std::string(e->name()) + "' does not run on several MPI ranks yet "
-                                        "(docs/parallel.md); on " + std::to_string(comm.size()) + " ranks a scene may "
-                                        "list: " + list + " and the diagnostics; run it without mpirun");
-    }
-  if (run_.periodic.active())
-    scene_.root.table("domain").fail("periodic_x", "a periodic domain does not run on several MPI ranks yet");
+  // Every effect runs on ranks (docs/parallel.md; Effect's contract in effects/effect.hpp).
   // Each owned particle's rates depend on particles up to kHaloRadii list radii away (see above); the
   // ghosts reach that far plus the margin (kMarginRadii).
   const double radius = 2.0 * list_.gridEdge(), margin = kMarginRadii * radius;
-  decomposition_ = std::make_unique<Decomposition>(comm, list_.gridEdge(), kHaloRadii * radius + margin, margin);
+  decomposition_ =
+      std::make_unique<Decomposition>(comm, list_.gridEdge(), kHaloRadii * radius + margin, margin, run_.periodic);
   decomposition_->distribute(ps_);
   ranks_ = Ranks(decomposition_.get());
 }

@@ -26,11 +26,13 @@ class Stopwatch {
 };
 }  // namespace
 
-Decomposition::Decomposition(const Comm& comm, double edge, double halo, double margin)
-    : comm_(comm), edge_(edge), halo_(halo), margin_(margin) {}
+Decomposition::Decomposition(const Comm& comm, double edge, double halo, double margin, const Periodicity& period)
+    : comm_(comm), edge_(edge), halo_(halo), margin_(margin), period_(period) {}
 
-// The formula of CellList::rebuild without periodicity, over the global bounding box.
-int Decomposition::Grid::cellX(double x) const { return std::min(static_cast<int>((x - x0) * inv), nx - 1); }
+// The formulas of CellList::rebuild, over the global bounding box (in z, and in x unless it is periodic).
+int Decomposition::Grid::cellX(double x) const {
+  return std::min(static_cast<int>((period.wrap(x) - x0) * invX), nx - 1);
+}
 int Decomposition::Grid::cellZ(double z) const { return std::min(static_cast<int>((z - z0) * inv), nz - 1); }
 
 Decomposition::Grid Decomposition::grid(const ParticleSet& ps, bool local) const {
@@ -48,6 +50,13 @@ Decomposition::Grid Decomposition::grid(const ParticleSet& ps, bool local) const
   g.inv = 1.0 / edge_;
   g.nx = static_cast<int>((high[0] - low[0]) * g.inv) + 1;
   g.nz = static_cast<int>((high[1] - low[1]) * g.inv) + 1;
+  g.invX = g.inv;
+  g.period = period_;
+  if (period_.active()) {
+    g.x0 = period_.x0;
+    g.nx = std::max(1, static_cast<int>(std::floor(period_.length / edge_)));
+    g.invX = g.nx / period_.length;
+  }
   return g;
 }
 
@@ -183,7 +192,14 @@ void Decomposition::selectGhosts(ParticleSet& ps) {
   ++selections_;
   const int me = comm_.rank(), ranks = comm_.size();
   double lo = std::numeric_limits<double>::max(), hi = -lo;
-  for (std::size_t i = 0; i < owned_; ++i) lo = std::min(lo, ps.x[i]), hi = std::max(hi, ps.x[i]);
+  // In a periodic x an owned particle that crossed the seam since the sort counts at its image nearest the
+  // slab's middle, so that the extent stays that of the slab.
+  const auto me0 = static_cast<std::size_t>(me);
+  const double middle = grid_.x0 + 0.5 * (bounds_[me0] + bounds_[me0 + 1]) / grid_.invX;
+  for (std::size_t i = 0; i < owned_; ++i) {
+    const double x = period_.active() ? middle + period_.dx(ps.x[i] - middle) : ps.x[i];
+    lo = std::min(lo, x), hi = std::max(hi, x);
+  }
   // Every particle within halo of [lo, hi] comes here; none can move by more than half the margin before
   // they are chosen again (refresh).
   band_[0] = lo - halo_ + 0.5 * margin_, band_[1] = hi + halo_ - 0.5 * margin_;
@@ -196,7 +212,7 @@ void Decomposition::selectGhosts(ParticleSet& ps) {
     const auto k = static_cast<std::size_t>(q);
     if (q == me || los[k] > his[k]) continue;  // itself, or a rank without particles
     for (std::size_t i = 0; i < owned_; ++i)
-      if (ps.x[i] >= los[k] - halo_ && ps.x[i] <= his[k] + halo_) {
+      if (within(ps.x[i], los[k] - halo_, his[k] + halo_)) {
         send_[k].push_back(static_cast<std::uint32_t>(i));
         packRecord(ps, i, key_[i], out[k]);
       }
@@ -228,10 +244,16 @@ double Decomposition::drift(const ParticleSet& ps) const {
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
 #pragma omp parallel for schedule(static) reduction(max : drift2)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const double dx = ps.x[i] - xSel_[i], dz = ps.z[i] - zSel_[i];
+    const double dx = period_.dx(ps.x[i] - xSel_[i]), dz = ps.z[i] - zSel_[i];
     drift2 = std::max(drift2, std::isfinite(dx + dz) ? dx * dx + dz * dz : std::numeric_limits<double>::max());
   }
   return std::sqrt(comm_.maximum(drift2));
+}
+
+bool Decomposition::within(double x, double lo, double hi) const {
+  if (x >= lo && x <= hi) return true;
+  const double l = period_.length;
+  return period_.active() && ((x + l >= lo && x + l <= hi) || (x - l >= lo && x - l <= hi));
 }
 
 bool Decomposition::renew(ParticleSet& ps) {

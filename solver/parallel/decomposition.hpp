@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/particle_set.hpp"
+#include "core/periodic.hpp"
 #include "parallel/comm.hpp"
 
 namespace sedsph {
@@ -15,8 +16,9 @@ namespace sedsph {
 class Decomposition {
  public:
   /// edge: the sort grid's cell edge, m (the single-rank sort's); halo: how far the ghosts reach beyond a
-  /// rank's particles, m; margin: how far a particle may move before the ghosts are chosen again, m.
-  Decomposition(const Comm& comm, double edge, double halo, double margin);
+  /// rank's particles, m; margin: how far a particle may move before the ghosts are chosen again, m;
+  /// period: a periodic x (the slabs then close into a ring: the first and the last are neighbours).
+  Decomposition(const Comm& comm, double edge, double halo, double margin, const Periodicity& period = {});
 
   /// From the whole initial state (on every rank, no ghosts): keeps this rank's slab and its ghosts, in the
   /// initial order.
@@ -82,12 +84,14 @@ class Decomposition {
 
  private:
   struct Grid {
-    double x0 = 0.0, z0 = 0.0, inv = 0.0;
+    double x0 = 0.0, z0 = 0.0, inv = 0.0, invX = 0.0;  // invX: columns per m (inv but in a periodic x)
     int nx = 1, nz = 1;
+    Periodicity period;
     int cellX(double x) const;
     int cellZ(double z) const;
   };
-  /// The single-rank sort's grid: the bounding box of every rank's particles (reduced unless `local`).
+  /// The single-rank sort's grid: the bounding box of every rank's particles (reduced unless `local`); in a
+  /// periodic x, the period's columns (CellList::rebuild's grid).
   Grid grid(const ParticleSet& ps, bool local) const;
   /// First column of each rank's slab (size + 1 bounds), by the prefix sum of the particles per column.
   std::vector<int> slabs(const std::vector<long>& perColumn) const;
@@ -98,9 +102,12 @@ class Decomposition {
   std::vector<std::uint32_t> orderByKey(ParticleSet& ps);
   /// The largest distance a particle of any rank has moved since the ghosts were chosen, m.
   double drift(const ParticleSet& ps) const;
+  /// Whether x, or in a periodic x one of its images x +- period, lies in [lo, hi].
+  bool within(double x, double lo, double hi) const;
 
   const Comm& comm_;
   double edge_, halo_, margin_;
+  Periodicity period_;
   std::vector<std::uint64_t> key_;
   std::size_t owned_ = 0;
   std::uint64_t total_ = 0;      // owned particles of all ranks: the next key

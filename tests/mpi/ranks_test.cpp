@@ -1,9 +1,10 @@
 // Runs on several MPI ranks give the frames of one rank, byte for byte (docs/parallel.md): the settled
 // hydrostatic tank and the wet dam break with its gate (also shifted, with its pairing measure), on 2 and 3
 // ranks (oversubscribed on this 2-core machine), with particles crossing the slabs' edges and the ghosts
-// chosen again on the way; runs killed on 2 ranks and resumed on 2 (the same bytes), on 3 and on one; an
-// unstable run stopped on every rank with one diagnosis; and what is not distributed yet is refused, naming
-// it. Label mpi; skipped with a message in a build without MPI.
+// chosen again on the way; a periodic channel, its particles crossing the seam; runs killed on 2 ranks and
+// resumed on 2 (the same bytes), on 3 and on one; an unstable run stopped on every rank with one diagnosis.
+// Every effect of the registry runs in one of these scenes. Label mpi; skipped with a message in a build
+// without MPI.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -45,11 +46,12 @@ long logged(const std::string& log, const std::string& what) {
   return std::stol(m[1]);
 }
 
-/// The scene on one rank, then on 2 and 3: every frame identical; `migrates`: particles moved between the
+/// The scene on one rank, then on 2 and 3 (or `rankCounts`): every frame identical; `migrates`: particles moved between the
 /// ranks at the sorts; `chosenAtLeast`: how often the ghosts were chosen (else the test would not exercise
 /// what it claims).
 void expectSameFramesOnRanks(const std::string& name, const std::string& scene, const std::string& end,
-                             bool migrates, long chosenAtLeast, std::vector<std::string>* dirs = nullptr) {
+                             bool migrates, long chosenAtLeast, std::vector<std::string>* dirs = nullptr,
+                             const std::vector<int>& rankCounts = {2, 3}) {
   if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI (install libopenmpi-dev and rebuild)";
   const std::string one = scratchDir(name + "_1");
   const Result r1 = solve({scene, "--out", one, "--overwrite", "--quiet", "--threads", "1", "--end", end});
@@ -57,7 +59,7 @@ void expectSameFramesOnRanks(const std::string& name, const std::string& scene, 
   const std::vector<std::string> frames = framesOf(one);
   ASSERT_GE(frames.size(), 3u);
   if (dirs) dirs->push_back(one);
-  for (int ranks : {2, 3}) {
+  for (int ranks : rankCounts) {
     const std::string dir = scratchDir(name + "_" + std::to_string(ranks));
     if (dirs) dirs->push_back(dir);
     const Result r = solveOnRanks(ranks, {scene, "--out", dir, "--overwrite", "--quiet", "--threads", "1", "--end", end});
@@ -114,26 +116,39 @@ TEST(Ranks, TheSettledHydrostaticTankGivesTheFramesOfOneRank) {
   // At rest the particles hardly move: migrations come from the settling of the first steps, if any; the
   // check of the frames is the point here, with the settling phase (to 0.3 s) damping owned particles and
   // ghosts alike, and after it.
-  if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
-  const std::string scene = source("cases/hydrostatic_tank/settled.toml");
-  const std::string one = scratchDir("mpi_tank_1"), three = scratchDir("mpi_tank_3");
-  ASSERT_EQ(solve({scene, "--out", one, "--overwrite", "--quiet", "--threads", "1", "--end", "0.35"}).exitCode, 0);
-  const Result r = solveOnRanks(3, {scene, "--out", three, "--overwrite", "--quiet", "--threads", "1", "--end", "0.35"});
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  const auto a = framesOf(one), b = framesOf(three);
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(readText(a[k]) == readText(b[k])) << b[k];
+  expectSameFramesOnRanks("mpi_tank", source("cases/hydrostatic_tank/settled.toml"), "0.35", false, 1, nullptr, {3});
 }
 
-TEST(Ranks, WhatIsNotDistributedYetIsRefusedByName) {
-  // A periodic x would need ghosts across the seam (docs/parallel.md); the Bingham channel is 0.02 m long.
-  if (!kMpiBuilt) GTEST_SKIP() << "this build has no MPI";
-  const std::string dir = scratchDir("mpi_refused");
-  const Result r = solveOnRanks(2, {source("cases/bingham_poiseuille/scene.toml"), "--out", dir + "/run", "--quiet"});
-  EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_NE(r.output.find("periodic_x"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("a periodic domain does not run on several MPI ranks yet"), std::string::npos) << r.output;
-  EXPECT_FALSE(std::ifstream(dir + "/run/particles.pvd").good()) << "nothing is written for a refused run";
+TEST(Ranks, APeriodicChannelGivesTheFramesOfOneRankAsParticlesCrossTheSeam) {
+  // The Bingham channel lengthened to 0.2 m (100 columns): the slabs close into a ring, the first and last
+  // ranks are neighbours across the seam, and in 0.12 s the plug carries some 30 particles across it
+  // (they migrate from the last rank to the first). The artificial viscosity is added so that every effect
+  // of the registry runs in a test on ranks.
+  const std::string dir = scratchDir("mpi_periodic_scene");
+  const std::string scene = variant(dir, "long.toml", source("cases/bingham_poiseuille/scene.toml"),
+                                    "[domain]\nperiodic_x = [0.0, 0.2]\n"
+                                    "[fill.mud]\nphase = \"mud\"\nbox = { min = [0.0, 0.0], max = [0.2, 0.04] }\n"
+                                    "[wall.floor]\npolyline = [[0.0, 0.0], [0.2, 0.0]]\nfluid_side = \"left\"\n"
+                                    "[wall.ceiling]\npolyline = [[0.2, 0.04], [0.0, 0.04]]\nfluid_side = \"left\"\n"
+                                    "[effects.artificial_viscosity]\nalpha = 0.01\n[time]\noutput_interval = 0.02\n");
+  std::vector<std::string> dirs;
+  expectSameFramesOnRanks("mpi_periodic", scene, "0.12", true, 100, &dirs);
+  if (dirs.size() != 3u) return;
+  // The test claims particles crossed the seam: ids near x = 0.2 m at the start are near x = 0 at the end.
+  const auto frames = framesOf(dirs[0]);
+  const auto first = particlesById(frames.front()), last = particlesById(frames.back());
+  int crossed = 0;
+  for (const auto& [id, v] : first) {
+    const auto at = last.find(id);
+    crossed += at != last.end() && v[0] > 0.19 && at->second[0] < 0.01 ? 1 : 0;
+  }
+  EXPECT_GE(crossed, 10) << "particles that crossed the seam";
+}
+
+TEST(Ranks, AChannelShorterThanTheGhostsReachRunsOnTwoRanks) {
+  // The Bingham channel itself, 0.02 m long: the ghosts' reach (about 20 columns each side) exceeds the
+  // period, so each rank holds every other particle once as a ghost, its nearest image in every pair.
+  expectSameFramesOnRanks("mpi_short", source("cases/bingham_poiseuille/scene.toml"), "0.1", true, 1, nullptr, {2});
 }
 
 /// The value of "key": in summary.json's text ("" if absent).
