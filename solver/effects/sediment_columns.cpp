@@ -55,7 +55,7 @@ void SedimentColumns::update(const ParticleSet& ps, const Neighbours& nb, const 
   const std::size_t size = ps.size();
   for (auto* v : {&pw, &sigmaV, &tanSlope}) v->resize(size);
   supported.resize(size);
-  if (size == 0) return;
+  if (size == 0 && !d) return;  // on several ranks a rank without particles still joins every exchange
   const auto sn = static_cast<std::ptrdiff_t>(size);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < sn; ++i) {

@@ -151,6 +151,7 @@ void Decomposition::sort(ParticleSet& ps) {
       keys.push_back(unpackRecord(ps, i, buf.data() + at));
     }
   }
+  ps.ghost.resize(ps.size(), 0);  // as in selectGhosts: a rank that owned none has no flag list
   key_ = std::move(keys);
   owned_ = ps.size();
 
@@ -224,6 +225,7 @@ void Decomposition::selectGhosts(ParticleSet& ps) {
     const auto& buf = in[static_cast<std::size_t>(q)];
     const std::size_t count = buf.size() / width, first = ps.size();
     ps.resize(first + count);
+    ps.ghost.resize(ps.size(), 0);  // ParticleSet::resize leaves an empty flag list empty (a rank that held none)
     key_.resize(first + count);
     for (std::size_t g = 0; g < count; ++g) {
       key_[first + g] = unpackRecord(ps, first + g, buf.data() + g * width);

@@ -145,10 +145,13 @@ TEST(Ranks, APeriodicChannelGivesTheFramesOfOneRankAsParticlesCrossTheSeam) {
   EXPECT_GE(crossed, 10) << "particles that crossed the seam";
 }
 
-TEST(Ranks, AChannelShorterThanTheGhostsReachRunsOnTwoRanks) {
+TEST(Ranks, AChannelShorterThanTheGhostsReachRunsOnTwoAndOnSixRanks) {
   // The Bingham channel itself, 0.02 m long: the ghosts' reach (about 20 columns each side) exceeds the
-  // period, so each rank holds every other particle once as a ghost, its nearest image in every pair.
-  expectSameFramesOnRanks("mpi_short", source("cases/bingham_poiseuille/scene.toml"), "0.1", true, 1, nullptr, {2});
+  // period, so each rank holds every other particle once as a ghost, its nearest image in every pair. On 6
+  // ranks its 7 sort columns leave a slab empty at some sorts and not at others: a rank owns nothing, joins
+  // every exchange, and owns particles again (before, it skipped the sediment's exchanges and hung, and
+  // then took the ghosts it received for its own).
+  expectSameFramesOnRanks("mpi_short", source("cases/bingham_poiseuille/scene.toml"), "0.1", true, 1, nullptr, {2, 6});
 }
 
 /// The value of "key": in summary.json's text ("" if absent).
