@@ -44,7 +44,8 @@ class ParticlePairing final : public Effect {
   Stage stage() const override { return Stage::Diagnostic; }
   void apply(StepContext&) override {}
 
-  void frameValues(const ParticleSet& ps, const Ranks& ranks, std::vector<std::pair<std::string, double>>& out) const override {
+  void frameValues(const ParticleSet& ps, const Ranks& ranks,
+                   std::vector<std::pair<std::string, double>>& out) const override {
     fluid_.clear();
     for (std::size_t i = 0; i < ps.size(); ++i)
       if (ps.isFluid(i) && !ps.isGhost(i)) fluid_.push_back({ranks.key(i), ps.x[i], ps.z[i]});

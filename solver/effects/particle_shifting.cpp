@@ -97,7 +97,9 @@ class ParticleShifting final : public Effect {
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < sn; ++i) {
       const auto row = static_cast<std::size_t>(i);
-      if (!ps.isFluid(row) || ps.isGhost(row) || ps.rigid[row] || !active_[ps.phase[row]] || density_[row] < kSplashNumberDensity) continue;
+      if (!ps.isFluid(row) || ps.isGhost(row) || ps.rigid[row] || !active_[ps.phase[row]] ||
+          density_[row] < kSplashNumberDensity)
+        continue;
       double cx = 0.0, cz = 0.0, ix = 0.0, iz = 0.0, rx = 0.0, rz = 0.0;
       double nx = selfW * normal_[row][0], nz = selfW * normal_[row][1];  // the smoothed outward normal
       double ux = 0.0, uz = 0.0, wx = 0.0, wz = 0.0;  // grad vx, grad vz (x and z components of each)

@@ -46,9 +46,9 @@ long logged(const std::string& log, const std::string& what) {
   return std::stol(m[1]);
 }
 
-/// The scene on one rank, then on 2 and 3 (or `rankCounts`): every frame identical; `migrates`: particles moved between the
-/// ranks at the sorts; `chosenAtLeast`: how often the ghosts were chosen (else the test would not exercise
-/// what it claims).
+/// The scene on one rank, then on 2 and 3 (or `rankCounts`): every frame identical; `migrates`: particles
+/// moved between the ranks at the sorts; `chosenAtLeast`: how often the ghosts were chosen (else the test
+/// would not exercise what it claims).
 void expectSameFramesOnRanks(const std::string& name, const std::string& scene, const std::string& end,
                              bool migrates, long chosenAtLeast, std::vector<std::string>* dirs = nullptr,
                              const std::vector<int>& rankCounts = {2, 3}) {
