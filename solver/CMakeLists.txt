@@ -39,6 +39,7 @@ target_link_libraries(sedsph_core PUBLIC OpenMP::OpenMP_CXX)
 sedsph_layer(parallel
   parallel/comm.cpp
   parallel/decomposition.cpp
+  parallel/decomposition_exchange.cpp
   parallel/particle_records.cpp)
 target_link_libraries(sedsph_parallel PUBLIC sedsph_core)
 if(SEDSPH_HAVE_MPI)
