@@ -122,13 +122,12 @@ TEST(ReportCli, Table1LayoutAgainstTheExperiment) {
 TEST(ReportCli, ARunOnSeveralRanksShowsItsRanksBesideItsThreads) {
   // The finest run on 4 ranks, the middle one on one (its summary says so), the coarse one's summary
   // older than the field (one rank).
-  const auto root = freshDirectory("report-ranks");
-  const std::vector<std::filesystem::path> runs = {makeRun(root, 0.02), makeRun(root, 0.01, "complete", "", 1),
-                                                   makeRun(root, 0.005, "complete", "", 4)};
-  const auto out = root / "report";
-  std::string args = "--runs";
-  for (const auto& r : runs) args += " '" + r.string() + "'";
-  const auto r = runCommand(EXTRACT_REPORT_EXE, args + " --experiment '" + makeExperiment(root).string() + "' --out '" +
+  Fixture fx;
+  fx.root = freshDirectory("report-ranks");
+  fx.runs = {makeRun(fx.root, 0.02), makeRun(fx.root, 0.01, "complete", "", 1), makeRun(fx.root, 0.005, "complete", "", 4)};
+  fx.experiment = makeExperiment(fx.root);
+  const auto out = fx.root / "report";
+  const auto r = runCommand(EXTRACT_REPORT_EXE, fx.runArgs() + " --experiment '" + fx.experiment.string() + "' --out '" +
                                                     out.string() + "' --format md");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const std::string md = readText((out / "table.md").string());
