@@ -70,7 +70,11 @@ TEST(Restart, SummaryCostCountsEverySession) {
   EXPECT_GE(builds, number(whole, "", "neighbour_builds"));
   EXPECT_LE(builds, number(whole, "", "neighbour_builds") + 1);
   EXPECT_GE(number(split, "", "neighbour_search_seconds"), number(first, "", "neighbour_search_seconds"));
-  EXPECT_GE(number(split, "", "wall_seconds"), number(first, "", "wall_seconds"));
+  // The wall time a checkpoint carries is the run's at the moment it was written, so the first part's
+  // closing work after it (its summary, log and files) is not in the resumed total: under load that tail
+  // (a descheduled core: tens of ms) can exceed the resumed tenth of the run, and the total fall a little
+  // below the first part's. A total of this session alone would be about a ninth of the first part's.
+  EXPECT_GE(number(split, "", "wall_seconds"), 0.5 * number(first, "", "wall_seconds"));
   for (const char* effect : {"tait_eos", "wall_boundary", "free_surface", "gravity"}) {
     const auto at = [&](const std::string& json) {
       const auto pos = json.find("\"name\": \"" + std::string(effect) + "\"");
