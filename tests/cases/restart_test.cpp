@@ -73,7 +73,9 @@ TEST(Restart, SummaryCostCountsEverySession) {
   // The wall time a checkpoint carries is the run's at the moment it was written, so the first part's
   // closing work after it (its summary, log and files) is not in the resumed total: under load that tail
   // (a descheduled core: tens of ms) can exceed the resumed tenth of the run, and the total fall a little
-  // below the first part's. A total of this session alone would be about a ninth of the first part's.
+  // below the first part's (seen: 0.133 s against 0.137 s, and 0.364 s against 0.39 s beside a long run). A
+  // total of this session alone would hold a ninth of the steps; the neighbour and effect seconds, which
+  // only steps add to, are compared in full.
   EXPECT_GE(number(split, "", "wall_seconds"), 0.5 * number(first, "", "wall_seconds"));
   for (const char* effect : {"tait_eos", "wall_boundary", "free_surface", "gravity"}) {
     const auto at = [&](const std::string& json) {
