@@ -40,7 +40,8 @@ sedsph_layer(parallel
   parallel/comm.cpp
   parallel/decomposition.cpp
   parallel/decomposition_exchange.cpp
-  parallel/particle_records.cpp)
+  parallel/particle_records.cpp
+  parallel/thread_pinning.cpp)
 target_link_libraries(sedsph_parallel PUBLIC sedsph_core)
 if(SEDSPH_HAVE_MPI)
   target_compile_definitions(sedsph_parallel PRIVATE SEDSPH_HAVE_MPI)

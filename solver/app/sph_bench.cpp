@@ -13,7 +13,6 @@
 // --restart): the step of a real flow (a breach under way, its list relisted where the flow runs fast)
 // rather than of the scene's start at rest.
 #include <CLI/CLI.hpp>
-#include <omp.h>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -28,6 +27,7 @@
 
 #include "engine/simulation.hpp"
 #include "parallel/comm.hpp"
+#include "parallel/thread_pinning.hpp"
 #include "scene/size_estimate.hpp"
 #include "integrate/predictor_corrector.hpp"
 #include "run/checkpoint.hpp"
@@ -49,6 +49,7 @@ class Load {
     for (int k = 0; k < processes; ++k) {
       const pid_t pid = fork();
       if (pid == 0) {
+        sedsph::releaseCpu();  // the busy process goes where the OS puts it, not on the master's CPU
         volatile unsigned long spin = 0;
         for (;;) spin = spin + 1;
       }
@@ -69,8 +70,8 @@ class Load {
 /// `threads` = 0: the run's own choice between all threads and one (ThreadChoice), as sph-solve's default.
 Figures measure(const std::string& scenePath, const std::string& label, int threads, int warmup, int steps,
                 const std::string& from) {
-  const int most = threads > 0 ? threads : omp_get_num_procs();
-  omp_set_num_threads(most);
+  const int most = threads > 0 ? threads : sedsph::usableCpus();
+  sedsph::setTeam(most);
   sedsph::Scene scene = sedsph::readScene(scenePath);
   sedsph::checkSceneSize(scene, sedsph::kDefaultMaxParticles);  // as sph-solve: before anything is allocated
   sedsph::Simulation sim(std::move(scene));
@@ -161,7 +162,7 @@ void scaling(const std::string& scene, int warmup, int steps) {
     std::ostringstream spacing;
     spacing << "dr = " << std::setprecision(12) << d;
     const std::string file = variant(scene, spacing.str(), "scaling_" + std::to_string(k));
-    omp_set_num_threads(1);
+    sedsph::setTeam(1);
     sedsph::Simulation sim(sedsph::readScene(file));
     const std::size_t n = sim.particles().size();
     sedsph::PredictorCorrector pc;

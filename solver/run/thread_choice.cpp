@@ -1,8 +1,8 @@
 #include "run/thread_choice.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
+
+#include "parallel/thread_pinning.hpp"
 
 namespace sedsph {
 
@@ -37,7 +37,7 @@ ThreadChoice::ThreadChoice(int most, bool fixed) : counts_{most < 1 ? 1 : most, 
 
 void ThreadChoice::use(int k) {
   current_ = k;
-  omp_set_num_threads(counts_[k]);
+  setTeam(counts_[k]);
 }
 
 void ThreadChoice::startWindow(Phase phase) {

@@ -9,6 +9,7 @@
 
 #include "engine/simulation.hpp"
 #include "integrate/predictor_corrector.hpp"
+#include "parallel/thread_pinning.hpp"
 #include "run/thread_choice.hpp"
 #include "run_case.hpp"
 #include "scene/scene_reader.hpp"
@@ -55,7 +56,7 @@ ParticleSet stepBreach(int steps, int (*threadsOfStep)(int)) {
   PredictorCorrector pc;
   double t = 0.0;
   for (int k = 0; k < steps; ++k) {
-    omp_set_num_threads(threadsOfStep(k));
+    setTeam(threadsOfStep(k));  // as the run's choice does: a full team pinned, one thread free
     t += pc.step(sim, t, 1e30, k % sim.scene().time.sortInterval == 0, false).dt;
   }
   return sim.particles();
@@ -70,7 +71,7 @@ TEST(ThreadChoice, ChangingTheCountBetweenStepsChangesNoByte) {
   const int most = omp_get_max_threads();
   const ParticleSet one = stepBreach(120, [](int) { return 1; });
   const ParticleSet mixed = stepBreach(120, [](int k) { return k % 3 == 1 ? 1 : 2; });
-  omp_set_num_threads(most);
+  setTeam(most);
   EXPECT_TRUE(sameBytes(one.x, mixed.x));
   EXPECT_TRUE(sameBytes(one.z, mixed.z));
   EXPECT_TRUE(sameBytes(one.vx, mixed.vx));
