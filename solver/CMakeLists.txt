@@ -103,6 +103,7 @@ sedsph_layer(run
   run/frame_pieces.cpp
   run/run_dir.cpp
   run/run_log.cpp
+  run/run_output.cpp
   run/runner.cpp
   run/run_scene.cpp
   run/summary.cpp
