@@ -13,9 +13,15 @@
 
 namespace sedsph {
 
-/// Rows per chunk handed to a thread by the loops over the rows of pairs. Rows are independent sums, so
-/// handing them out dynamically changes no result; it balances the threads (boundary rows, grouped by the
-/// cell sort, cost nothing; a thread the OS has descheduled leaves its remaining chunks to the others).
+/// The loops over the rows of pairs give each thread one contiguous range of rows (schedule(static)).
+/// Rows are independent sums, so no result depends on the split. Since the particles are sorted by cell,
+/// a thread's rows and most of their neighbours then lie in its own range and stay in its core's cache.
+/// Rows handed out dynamically in chunks of 256 balanced the threads better, but a particle written by one
+/// thread was read as a neighbour by the other, and the cache lines moving between the cores cost more:
+/// 2 threads ran 15-33 % faster with the ranges (README, "Performance", 2026-12-24).
+///
+/// Rows per chunk of the loops that do hand rows out dynamically, where the work per row varies much and
+/// no neighbour is read (the sediment's grains, whose slope window grows with depth).
 inline constexpr int kRowsPerChunk = 256;
 
 /// Rows of pairs: the neighbours of particle i are k in [begin[i], end[i]), j[k] their indices in

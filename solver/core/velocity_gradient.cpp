@@ -32,7 +32,7 @@ void VelocityGradient::compute(const ParticleSet& ps, const Neighbours& nb) {
     for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) all &= st[js[k]];
     return all != 0;
   };
-#pragma omp parallel for schedule(dynamic, kRowsPerChunk)
+#pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < sn; ++i) {
     double xx = 0.0, xz = 0.0, zx = 0.0, zz = 0.0;
     if (!ps.isBoundary(static_cast<std::size_t>(i)) && !atRest(i)) {

@@ -62,7 +62,7 @@ class BinghamSediment final : public Effect {
     std::vector<double>& slope = *ps.extra.find("bed_slope");
     std::vector<double>& yielded = *ps.extra.find("yielded");
     const auto n = static_cast<std::ptrdiff_t>(ps.size());
-#pragma omp parallel for schedule(dynamic, kRowsPerChunk)
+#pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (ps.isBoundary(static_cast<std::size_t>(i)) || !phases_[ps.phase[i]].active) continue;
       const BinghamPhase& ph = phases_[ps.phase[i]];

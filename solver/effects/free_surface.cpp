@@ -24,7 +24,7 @@ class FreeSurface final : public Effect {
     const double area = ctx.run.dr * ctx.run.dr;
     const double selfW = ctx.kernel.w(0.0);
     const auto n = static_cast<std::ptrdiff_t>(ps.size());
-#pragma omp parallel for schedule(dynamic, kRowsPerChunk)
+#pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (ps.isBoundary(static_cast<std::size_t>(i))) continue;
       double sum = selfW;

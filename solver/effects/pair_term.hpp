@@ -56,7 +56,7 @@ inline void sumRow(const ParticleSet& ps, const Neighbours& nb, std::size_t row,
 template <class... Term>
 void sumPairs(const ParticleSet& ps, const Neighbours& nb, const Term&... terms) {
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
-#pragma omp parallel for schedule(dynamic, kRowsPerChunk)
+#pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const auto row = static_cast<std::size_t>(i);
     if (ps.isBoundary(row)) continue;

@@ -84,7 +84,8 @@ void SedimentColumns::update(const ParticleSet& ps, const Neighbours& nb, const 
   const double rhoW = cfg_.water < 0 ? 0.0 : phases[static_cast<std::size_t>(cfg_.water)].rho0;
   // Dynamic: a grain's slope window grows with its depth, and the particles are stored by rows of cells
   // upwards, so the deep grains all lie in the first part of the range (halves by index: 4.3 % of a
-  // dr = 0.0025 m breach's samples on one thread, 1.0 % on the other).
+  // dr = 0.0025 m breach's samples on one thread, 1.0 % on the other). Unlike the loops over the rows of
+  // pairs (core/neighbours.hpp), it reads no neighbour's data.
 #pragma omp parallel for schedule(dynamic, kRowsPerChunk)
   for (std::ptrdiff_t i = 0; i < sn; ++i) {
     if (!supported[i]) continue;

@@ -44,7 +44,7 @@ class SpsTurbulence final : public Effect {
     const double delta = ctx.run.dr, smag = cs_ * cs_ * delta * delta, blin = ci_ * delta * delta;
     const double wallVolume = ctx.run.wallVolume();
     const auto n = static_cast<std::ptrdiff_t>(ps.size());
-#pragma omp parallel for schedule(dynamic, kRowsPerChunk)
+#pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {  // V_i tau_i and V_i
       const bool wall = ps.isBoundary(static_cast<std::size_t>(i)), on = !wall && active_[ps.phase[i]];
       const StrainRate s = on ? strainRate(g, static_cast<std::size_t>(i)) : StrainRate{};

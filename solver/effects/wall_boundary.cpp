@@ -40,7 +40,7 @@ class WallBoundary final : public Effect {
     std::vector<double>& gvz = *ps.extra.find(fields::kWallVz);
     const double gx = ctx.run.gx, gz = ctx.run.gz;
     const auto n = static_cast<std::ptrdiff_t>(ps.size());
-#pragma omp parallel for schedule(dynamic, kRowsPerChunk)
+#pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (!ps.isBoundary(static_cast<std::size_t>(i))) continue;
       double sw = 0.0, sp = 0.0, srx = 0.0, srz = 0.0, svx = 0.0, svz = 0.0;
