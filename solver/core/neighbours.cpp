@@ -88,7 +88,7 @@ void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, c
     fs[k] = f;
   };
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
-#pragma omp parallel for schedule(dynamic, kRowsPerChunk)
+#pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const double xi = x[i], zi = z[i];
     const std::uint32_t kBegin = out.begin[i], kEnd = out.end[i];
