@@ -11,6 +11,10 @@ constexpr double kCapacityHeadroom = 1.25;
 /// Capacity guess per particle for the first build: the kernel support holds pi (2.4)^2 ~ 18 lattice
 /// neighbours at h = 1.2 dr and 25 at h = 1.41 dr; 32 covers both with room for compression.
 constexpr std::size_t kFirstGuessPerParticle = 32;
+/// The work of a row itself in the loops over the rows, besides its pairs, in pair evaluations (its own
+/// loads, the sums' stores): how the rows are cut between the threads (cutRows). A guess: the cut only
+/// moves the rows between the threads, never a result.
+constexpr double kRowWork = 2.0;
 /// Cells per search radius: cells of half the radius, searched two cells out, test (5/2)^2 = 6.25 r^2
 /// of area per particle instead of 9 r^2 for cells of the radius (the circle is pi r^2). Dimensionless.
 constexpr int kCellsPerRadius = 2;
@@ -87,19 +91,17 @@ void refreshRows(const ParticleSet& ps, const Kernel& kernel, Neighbours& out, c
     ws[k] = w;
     fs[k] = f;
   };
-  const auto n = static_cast<std::ptrdiff_t>(ps.size());
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
+  forEachRow(out, ps.size(), [&](std::size_t i) {
     const double xi = x[i], zi = z[i];
     const std::uint32_t kBegin = out.begin[i], kEnd = out.end[i];
     if (moved && !moved[i]) {  // a resting row (a wall, a frozen grain): only its pairs with moving particles
       for (std::uint32_t k = kBegin; k < kEnd; ++k)
         if (moved[js[k]] & NeighbourSearch::kMoved) pairValues(xi, zi, k);
-      continue;
+      return;
     }
 #pragma omp simd
     for (std::uint32_t k = kBegin; k < kEnd; ++k) pairValues(xi, zi, k);
-  }
+  });
 }
 }  // namespace
 
@@ -155,7 +157,27 @@ void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbo
   }
   out.pairs = 0;
   for (std::size_t f : found) out.pairs += f;
+  cutRows(out, n);
   refresh(ps, kernel, out);
+}
+
+void NeighbourSearch::cutRows(Neighbours& out, std::size_t n) const {
+  const auto threads = static_cast<std::size_t>(std::max(omp_get_max_threads(), 1));
+  const std::size_t blocks = found_.size();
+  const auto work = [&](std::size_t b) {
+    return static_cast<double>(found_[b]) + kRowWork * static_cast<double>(std::min(n, (b + 1) * kRowsPerBlock) - b * kRowsPerBlock);
+  };
+  double total = 0.0;
+  for (std::size_t b = 0; b < blocks; ++b) total += work(b);
+  out.cut.assign(threads + 1, n);
+  out.cut[0] = 0;
+  double sum = 0.0;
+  std::size_t t = 1;
+  for (std::size_t b = 0; b < blocks && t < threads; ++b) {
+    sum += work(b);
+    while (t < threads && sum >= total * static_cast<double>(t) / static_cast<double>(threads))
+      out.cut[t++] = std::min(n, (b + 1) * kRowsPerBlock);
+  }
 }
 
 bool NeighbourSearch::relist(const ParticleSet& ps, Neighbours& out, const std::vector<std::uint8_t>& marked) {
@@ -172,6 +194,7 @@ bool NeighbourSearch::relist(const ParticleSet& ps, Neighbours& out, const std::
   }
   out.pairs = 0;
   for (std::size_t f : found_) out.pairs += f;
+  cutRows(out, n);
   return !overflow;
 }
 

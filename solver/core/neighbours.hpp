@@ -4,6 +4,8 @@
 // Effects never evaluate the kernel themselves. r_ij = r_i - r_j is not stored: a loop computes it from
 // the positions (x[i] - x[j], the expression the refresh uses, so the same bits), which costs less than
 // writing and reading it back.
+#include <omp.h>
+
 #include <cstdint>
 #include <vector>
 
@@ -13,12 +15,14 @@
 
 namespace sedsph {
 
-/// The loops over the rows of pairs give each thread one contiguous range of rows (schedule(static)).
-/// Rows are independent sums, so no result depends on the split. Since the particles are sorted by cell,
-/// a thread's rows and most of their neighbours then lie in its own range and stay in its core's cache.
-/// Rows handed out dynamically in chunks of 256 balanced the threads better, but a particle written by one
-/// thread was read as a neighbour by the other, and the cache lines moving between the cores cost more:
-/// 2 threads ran 15-33 % faster with the ranges (README, "Performance", 2026-12-24).
+/// The loops over the rows of pairs give each thread one contiguous range of rows: the hot ones (the
+/// kernel refresh, the velocity gradient, the pair pass) the ranges of about equal pairs cut at each
+/// listing (forEachRow), the others an even split (schedule(static)). Rows are independent sums, so no
+/// result depends on the split. Since the particles are sorted by cell, a thread's rows and most of their
+/// neighbours then lie in its own range and stay in its core's cache. Rows handed out dynamically in
+/// chunks of 256 balanced the threads as well, but a particle written by one thread was read as a
+/// neighbour by the other, and the cache lines moving between the cores cost more: 2 threads ran 15-33 %
+/// faster with the even ranges, 3-6 % more on the breach with the cut ones (README, "Performance").
 ///
 /// Rows per chunk of the loops that do hand rows out dynamically, where the work per row varies much and
 /// no neighbour is read (the sediment's grains, whose slope window grows with depth).
@@ -37,6 +41,9 @@ struct Neighbours {
   std::vector<double> w;                  // W(|r_ij|), 1/m^2
   std::vector<double> f;                  // (dW/dr)/r so that grad_i W_ij = f * r_ij, 1/m^4
   std::size_t pairs = 0;                  // number of listed pairs
+  /// The rows of each thread in the loops over the rows (forEachRow): thread t takes [cut[t], cut[t + 1]),
+  /// ranges of about equal work cut at the last listing for cut.size() - 1 threads.
+  std::vector<std::size_t> cut;
   double radius = 0.0;                    // m, list radius at the last build
   Periodicity period;                     // a periodic x: r_ij is the separation of the nearest images
   double eta2 = 0.0;                      // m^2, 0.01 h^2: the viscous terms' regularisation (eq 7)
@@ -48,6 +55,21 @@ struct Neighbours {
   /// written and read again per pair and evaluation (docs/method.md, "The neighbour list").
   double viscousFactor(double f, double r2) const { return f / (r2 + eta2); }
 };
+
+/// Runs body(i) for every row i in [0, n), each thread over its own contiguous range: that of nb.cut when
+/// it was cut for this team and these rows, else an even split. Rows are independent sums, so no result
+/// depends on the ranges.
+template <class Body>
+void forEachRow(const Neighbours& nb, std::size_t n, Body&& body) {
+#pragma omp parallel
+  {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const bool fits = nb.cut.size() == threads + 1 && nb.cut.back() == n;
+    const std::size_t lo = fits ? nb.cut[t] : n * t / threads, hi = fits ? nb.cut[t + 1] : n * (t + 1) / threads;
+    for (std::size_t i = lo; i < hi; ++i) body(i);
+  }
+}
 
 class NeighbourSearch {
  public:
@@ -84,6 +106,9 @@ class NeighbourSearch {
   /// returns the number found (which may exceed the capacity).
   std::size_t fillBlock(const ParticleSet& ps, Neighbours& out, std::size_t lo, std::size_t hi,
                         std::size_t base, std::size_t capacity, double radius) const;
+  /// Cuts the rows into one range of whole blocks a thread of OpenMP's team, of about equal work (the
+  /// blocks' pairs as last listed, and kRowWork a row).
+  void cutRows(Neighbours& out, std::size_t n) const;
 
   CellList cells_;
   std::vector<std::size_t> capacity_;  // per block of rows, from the previous build

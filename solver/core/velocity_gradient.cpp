@@ -32,10 +32,9 @@ void VelocityGradient::compute(const ParticleSet& ps, const Neighbours& nb) {
     for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k) all &= st[js[k]];
     return all != 0;
   };
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < sn; ++i) {
+  forEachRow(nb, n, [&](std::size_t i) {
     double xx = 0.0, xz = 0.0, zx = 0.0, zz = 0.0;
-    if (!ps.isBoundary(static_cast<std::size_t>(i)) && !atRest(i)) {
+    if (!ps.isBoundary(i) && !atRest(static_cast<std::ptrdiff_t>(i))) {
       const double xi = x[i], zi = z[i], ui = ps.vx[i], wi = ps.vz[i];
       const std::uint32_t kEnd = nb.end[i];
       for (std::uint32_t k = nb.begin[i]; k < kEnd; ++k) {
@@ -53,7 +52,7 @@ void VelocityGradient::compute(const ParticleSet& ps, const Neighbours& nb) {
     dudz[i] = xz;
     dwdx[i] = zx;
     dwdz[i] = zz;
-  }
+  });
 }
 
 }  // namespace sedsph

@@ -55,16 +55,13 @@ inline void sumRow(const ParticleSet& ps, const Neighbours& nb, std::size_t row,
 /// force), finishing each row in the order the terms are given.
 template <class... Term>
 void sumPairs(const ParticleSet& ps, const Neighbours& nb, const Term&... terms) {
-  const auto n = static_cast<std::ptrdiff_t>(ps.size());
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const auto row = static_cast<std::size_t>(i);
-    if (ps.isBoundary(row)) continue;
+  forEachRow(nb, ps.size(), [&](std::size_t row) {
+    if (ps.isBoundary(row)) return;
     if (ps.rigid[row] == rigid::kFrozen)
       sumRow<true>(ps, nb, row, terms...);
     else
       sumRow<false>(ps, nb, row, terms...);
-  }
+  });
 }
 
 /// A Force-stage effect made of one pair term: it offers the term to the pass over the pairs.
