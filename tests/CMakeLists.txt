@@ -29,6 +29,7 @@ endfunction()
 
 sedsph_test(core_tests unit
   core/kernel_test.cpp
+  core/bucket_sort_test.cpp
   core/cell_list_test.cpp
   core/neighbour_blocks_test.cpp
   core/velocity_gradient_test.cpp

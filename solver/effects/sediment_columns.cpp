@@ -8,6 +8,8 @@
 
 #include <omp.h>
 
+#include "core/bucket_sort.hpp"
+
 namespace sedsph {
 
 namespace {
@@ -119,36 +121,30 @@ void SedimentColumns::sortColumns(const ParticleSet& ps, Decomposition* ranks) {
   const auto n = static_cast<std::ptrdiff_t>(size);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) column_[i] = columnOf(ps.x[i], ps.z[i]);
-  start_.assign(columns_ + 2, 0);  // counting sort by column; bucket columns_: outside every column
-  for (std::size_t i = 0; i < size; ++i) ++start_[column_[i] + 1];
-  for (std::size_t c = 0; c <= columns_; ++c) start_[c + 1] += start_[c];
-  fill_.assign(start_.begin(), start_.end() - 1);
-  byColumn_.resize(size);
-  for (std::size_t i = 0; i < size; ++i)
-    byColumn_[fill_[column_[i]]++] = {ps.z[i], ps.id[i], static_cast<std::uint32_t>(i)};
+  byColumn_.resize(size);  // by column in index order; bucket columns_: outside every column
+  bucketSort(
+      size, columns_ + 1, [&](std::size_t i) { return column_[i]; },
+      [&](std::size_t i, std::size_t slot) { byColumn_[slot] = {ps.z[i], ps.id[i], static_cast<std::uint32_t>(i)}; },
+      start_, sortCounts_);
 }
 
 void SedimentColumns::findSupport(const ParticleSet& ps, const Neighbours& nb, Decomposition* ranks) {
   // Bottom up, so that every grain below one has been decided before it: sorted by (z, id), first into
   // layers dr thick (a counting sort), then each layer on its own, in parallel (the same order).
-  grains_.clear();
-  double zLow = 1e300;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (active(ps, i) && column_[i] != columns_) {
-      grains_.push_back({ps.z[i], ps.id[i], static_cast<std::uint32_t>(i)});
-      zLow = std::min(zLow, ps.z[i]);
-    }
-  const auto layerOf = [&](const Entry& e) { return static_cast<std::size_t>((e.z - zLow) / cfg_.dr); };
-  layerStart_.assign(1, 0);
-  for (const Entry& e : grains_) {
-    const std::size_t layer = layerOf(e);
-    if (layer + 2 > layerStart_.size()) layerStart_.resize(layer + 2, 0);
-    ++layerStart_[layer + 1];
-  }
-  for (std::size_t l = 1; l < layerStart_.size(); ++l) layerStart_[l] += layerStart_[l - 1];
-  layerFill_.assign(layerStart_.begin(), layerStart_.end() - 1);
-  byHeight_.resize(grains_.size());
-  for (const Entry& e : grains_) byHeight_[layerFill_[layerOf(e)]++] = e;
+  const auto n = static_cast<std::ptrdiff_t>(ps.size());
+  const auto isGrain = [&](std::size_t i) { return active(ps, i) && column_[i] != columns_; };
+  double zLow = 1e300, zHigh = -1e300;
+  std::size_t count = 0;
+#pragma omp parallel for schedule(static) reduction(min : zLow) reduction(max : zHigh) reduction(+ : count)
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    if (isGrain(static_cast<std::size_t>(i))) zLow = std::min(zLow, ps.z[i]), zHigh = std::max(zHigh, ps.z[i]), ++count;
+  const auto layerOf = [&](std::size_t i) { return static_cast<std::size_t>((ps.z[i] - zLow) / cfg_.dr); };
+  const std::size_t layerCount = count > 0 ? static_cast<std::size_t>((zHigh - zLow) / cfg_.dr) + 1 : 0;
+  byHeight_.resize(count);
+  bucketSort(
+      ps.size(), layerCount, [&](std::size_t i) { return isGrain(i) ? layerOf(i) : layerCount; },
+      [&](std::size_t i, std::size_t slot) { byHeight_[slot] = {ps.z[i], ps.id[i], static_cast<std::uint32_t>(i)}; },
+      layerStart_, sortCounts_);
   const auto layers = static_cast<std::ptrdiff_t>(layerStart_.size()) - 1;
 #pragma omp parallel for schedule(dynamic, 4)
   for (std::ptrdiff_t l = 0; l < layers; ++l)
@@ -175,10 +171,20 @@ void SedimentColumns::findSupport(const ParticleSet& ps, const Neighbours& nb, D
     }
     return false;
   };
-  if (strips > 1) {
+  if (strips > 1 && !byHeight_.empty()) {
+    // Strips of whole columns with about equal numbers of grains (equal numbers of columns gave one thread a
+    // tenth of the embankment's grains and the other the rest, and the pass took longer than one sweep).
+    std::vector<std::size_t>& stripOfColumn = stripOfColumn_;
+    stripOfColumn.assign(columns_, 0);
+    for (const Entry& e : byHeight_) ++stripOfColumn[column_[e.i]];
+    const auto stripCount = static_cast<std::size_t>(strips);
+    for (std::size_t c = 0, before = 0; c < columns_; ++c) {
+      const std::size_t grains = stripOfColumn[c];
+      stripOfColumn[c] = std::min(stripCount - 1, before * stripCount / byHeight_.size());
+      before += grains;
+    }
     stripOf_.assign(ps.size(), kNoStrip);
-    for (const Entry& e : grains_)
-      stripOf_[e.i] = static_cast<std::uint8_t>(column_[e.i] * static_cast<std::size_t>(strips) / columns_);
+    for (const Entry& e : byHeight_) stripOf_[e.i] = static_cast<std::uint8_t>(stripOfColumn[column_[e.i]]);
 #pragma omp parallel for schedule(static, 1) num_threads(strips)
     for (int strip = 0; strip < strips; ++strip)
       for (const Entry& e : byHeight_)

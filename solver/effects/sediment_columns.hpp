@@ -84,11 +84,13 @@ class SedimentColumns {
   Config cfg_;
   long firstColumn_ = 0;  // global index of column 0 (x not periodic)
   std::size_t columns_ = 0;
-  std::vector<std::size_t> column_, start_, fill_;
-  std::vector<Entry> byColumn_, byHeight_, grains_;
-  std::vector<std::size_t> layerStart_, layerFill_;  // findSupport's counting sort by layers of height
+  std::vector<std::size_t> column_, start_;
+  std::vector<Entry> byColumn_, byHeight_;
+  std::vector<std::size_t> layerStart_;  // findSupport's sort by layers of height: the first grain of each
+  std::vector<std::size_t> sortCounts_;  // the bucket sorts' scratch
   static constexpr std::uint8_t kNoStrip = 0xFF;
   std::vector<std::uint8_t> stripOf_;  // findSupport: per particle, the strip of a grain, else kNoStrip
+  std::vector<std::size_t> stripOfColumn_;  // findSupport: per column, its strip
   std::vector<double> surface_;       // per column: top of its skeleton (supported grains, else walls), m
   std::vector<std::uint8_t> state_;   // per column: kNoGround, kGrainTop or kWallTop
   std::vector<long> reach_[2];        // per column: columns a slope window may take in to the left, right
