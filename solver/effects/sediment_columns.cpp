@@ -174,7 +174,7 @@ void SedimentColumns::findSupport(const ParticleSet& ps, const Neighbours& nb, D
   if (strips > 1 && !byHeight_.empty()) {
     // Strips of whole columns with about equal numbers of grains (equal numbers of columns gave one thread a
     // tenth of the embankment's grains and the other the rest, and the pass took longer than one sweep).
-    std::vector<std::size_t>& stripOfColumn = stripOfColumn_;
+    std::vector<std::size_t>& stripOfColumn = stripOfColumn_;  // first each column's grains, then its strip
     stripOfColumn.assign(columns_, 0);
     for (const Entry& e : byHeight_) ++stripOfColumn[column_[e.i]];
     const auto stripCount = static_cast<std::size_t>(strips);
