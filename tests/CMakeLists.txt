@@ -32,6 +32,7 @@ sedsph_test(core_tests unit
   core/bucket_sort_test.cpp
   core/cell_list_test.cpp
   core/neighbour_blocks_test.cpp
+  core/neighbour_follow_test.cpp
   core/velocity_gradient_test.cpp
   core/periodic_test.cpp
   core/eos_test.cpp

@@ -35,9 +35,43 @@ void NeighbourList::build(const ParticleSet& ps, double vmax) {
   search_.build(ps, kernel_, nb_, skin_, kernel_.support() + kMaxSkinOverH * kernel_.h(), policy_.periodic);
   ++builds_;
   layout_ = ps.layout;
+  lineage_ = ps.lineage;
+  trace_ = ps.trace;
   xValues_ = ps.x;
   zValues_ = ps.z;
-  closed_.assign((ps.size() + NeighbourSearch::kRowsPerBlock - 1) / NeighbourSearch::kRowsPerBlock, 0.0);
+  closed_.assign(search_.blocks(), 0.0);
+}
+
+bool NeighbourList::follow(const ParticleSet& ps) {
+  const std::size_t listed = trace_.size(), n = ps.size();
+  if (ps.lineage == 0 || ps.lineage != lineage_ || ps.trace.size() != n || listed != nb_.begin.size()) return false;
+  // Both traces ascend: each listed particle is found again or was removed, and a particle the list does
+  // not know must come after all it knows (appended), else this is no append-and-remove (a new build).
+  to_.assign(listed, NeighbourSearch::kGone);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < listed && k < n; ++i) {
+    if (ps.trace[k] < trace_[i]) return false;
+    if (ps.trace[k] == trace_[i]) to_[i] = static_cast<std::uint32_t>(k++);
+  }
+  if (k < n && !trace_.empty() && ps.trace[k] <= trace_.back()) return false;
+  const std::size_t survivors = k;
+  search_.follow(nb_, to_, n);
+  // Positions of the last refresh go with their particles; an appended particle's are its own, and its
+  // halo is bounded by the skin in keep(), so that every block near it is relisted.
+  std::vector<double>& x = shift_;  // scratch until keep() fills it
+  for (auto* values : {&xValues_, &zValues_}) {
+    x.assign(n, 0.0);
+    for (std::size_t i = 0; i < listed; ++i)
+      if (to_[i] != NeighbourSearch::kGone) x[to_[i]] = (*values)[i];
+    values->swap(x);
+  }
+  for (std::size_t i = survivors; i < n; ++i) xValues_[i] = ps.x[i], zValues_[i] = ps.z[i];
+  closed_.resize(search_.blocks(), 0.0);
+  freshFrom_ = survivors;
+  layout_ = ps.layout;
+  trace_ = ps.trace;
+  ++follows_;
+  return true;
 }
 
 void NeighbourList::boundBlocks(const ParticleSet& ps) {
@@ -49,14 +83,16 @@ void NeighbourList::boundBlocks(const ParticleSet& ps) {
   cellShift_.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(nz), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     double& c = cellShift_[static_cast<std::size_t>(halo_.cellOf(i))];
-    c = std::max(c, shift_[i]);
+    // A particle appended since the last evaluation counts as one that moved by the whole skin.
+    c = std::max(c, i < freshFrom_ ? shift_[i] : skin_);
   }
+  freshFrom_ = n;
   marked_.assign(blocks, 0);
   const auto nBlocks = static_cast<std::ptrdiff_t>(blocks);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t b = 0; b < nBlocks; ++b) {
-    const std::size_t lo = static_cast<std::size_t>(b) * NeighbourSearch::kRowsPerBlock;
-    const std::size_t hi = std::min(n, lo + NeighbourSearch::kRowsPerBlock);
+    const std::size_t lo = search_.blockStart(static_cast<std::size_t>(b));
+    const std::size_t hi = search_.blockStart(static_cast<std::size_t>(b) + 1);
     int x0 = nx, x1 = -1, z0 = nz, z1 = -1;
     for (std::size_t i = lo; i < hi; ++i) {
       const int cx = halo_.cellX(i), cz = halo_.cellZ(i);
@@ -103,9 +139,11 @@ void NeighbourList::keep(const ParticleSet& ps) {
       return;
     }
     ++relists_;
+    const auto blocks = static_cast<std::ptrdiff_t>(marked_.size());
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i)
-      if (marked_[static_cast<std::size_t>(i) / NeighbourSearch::kRowsPerBlock]) moved_[i] |= NeighbourSearch::kRelisted;
+    for (std::ptrdiff_t b = 0; b < blocks; ++b)
+      if (marked_[b])
+        for (std::size_t i = search_.blockStart(b); i < search_.blockStart(b + 1); ++i) moved_[i] |= NeighbourSearch::kRelisted;
     for (std::size_t b = 0; b < marked_.size(); ++b)
       if (marked_[b]) closed_[b] = 0.0, ++relistedBlocks_;
   }
@@ -118,7 +156,7 @@ void NeighbourList::update(const ParticleSet& ps) {
     ++builds_;
     return;
   }
-  if (matches(ps)) return keep(ps);
+  if (matches(ps) || follow(ps)) return keep(ps);
   double v2max = 0.0;
   const auto n = static_cast<std::ptrdiff_t>(ps.size());
 #pragma omp parallel for schedule(static) reduction(max : v2max)

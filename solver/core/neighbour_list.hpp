@@ -1,8 +1,9 @@
 #pragma once
 // The neighbour list of a run and when to rebuild it. A list built with a skin is kept over steps while no
 // pair can have closed in by more than the skin (its geometry and kernel values refreshed for every
-// evaluation), and rebuilt when one may have, or when the particles were added, removed or reordered. The
-// results do not depend on when it was built (see Neighbours), so reuse is pure speed.
+// evaluation), and rebuilt when one may have, or when the particles were reordered; particles appended and
+// removed in order it follows (ParticleSet::trace), relisting the blocks near the new ones. The results do
+// not depend on when it was built (see Neighbours), so reuse is pure speed.
 // Each block of rows is judged on its own: before every evaluation it adds to its bound the largest
 // displacement since the last evaluation among the particles near its rows (its halo: on a grid of edge
 // support + skin, the box of cells around its rows, one cell wider on every side), and it is relisted when
@@ -34,6 +35,7 @@ class NeighbourList {
   long builds() const { return builds_; }  // list builds so far (the other evaluations refreshed)
   long relists() const { return relists_; }  // relistings of some blocks between builds
   long relistedBlocks() const { return relistedBlocks_; }  // blocks relisted by them
+  long follows() const { return follows_; }  // lists kept over appends and removals (ParticleSet::trace)
   /// The edge of the search grid, which is also the grid to sort the particles by (so that a list built
   /// right after the sort has its rows ascending already), m.
   double gridEdge() const;
@@ -47,6 +49,9 @@ class NeighbourList {
   double stepReach(double vmax) const { return policy_.dtMax * vmax; }
   double skinFor(double vmax) const;
   void build(const ParticleSet& ps, double vmax);
+  /// After particles were only appended and removed in order since the list's last update (one lineage):
+  /// renumbers the list for them instead of a new build. False if they were otherwise changed.
+  bool follow(const ParticleSet& ps);
   /// Keeps the list for the current positions: relists the blocks whose bound has run out (all of them
   /// if a block outgrew its region), then refreshes the values, recomputing only the pairs with a particle
   /// that has moved since the last refresh and the relisted rows.
@@ -67,7 +72,12 @@ class NeighbourList {
   std::vector<double> cellShift_;          // per halo cell: the largest shift in it, m
   CellList halo_;                          // grid of the halo bounds
   long relists_ = 0, relistedBlocks_ = 0;
-  std::uint64_t layout_ = 0;             // ParticleSet::layout at the last build
+  std::uint64_t layout_ = 0;             // ParticleSet::layout at the last build or follow
+  std::uint64_t lineage_ = 0;            // ParticleSet::lineage and trace of the particles listed
+  std::vector<std::uint32_t> trace_;
+  std::vector<std::uint32_t> to_;        // follow(): new index of each listed particle
+  std::size_t freshFrom_ = static_cast<std::size_t>(-1);  // particles appended since the last evaluation: [freshFrom_, n)
+  long follows_ = 0;
   double skin_ = -1.0;                   // skin of the last build, m (< 0: none)
   long builds_ = 0;
 };

@@ -92,20 +92,35 @@ class NeighbourSearch {
   /// function of the same positions, so the same bits.
   static void refresh(const ParticleSet& ps, const Kernel& kernel, Neighbours& out,
                       const std::uint8_t* moved = nullptr);
-  /// Relists the rows of the blocks marked (block b: rows [b, b + 1) kRowsPerBlock) for the current
+  /// Relists the rows of the blocks marked (block b: rows [blockStart(b), blockStart(b + 1))) for the current
   /// positions with the last build's radius, each in its own region of the list; the other rows keep their
   /// pairs. Leaves the values of the relisted rows to the caller's refresh. Returns false, with the list
   /// unusable until the next build, if a block outgrew its region.
   bool relist(const ParticleSet& ps, Neighbours& out, const std::vector<std::uint8_t>& marked);
-  /// Rows per block of the list: each block fills its own region, blocks are handed to the threads
-  /// dynamically, so the layout of the list does not depend on the thread count.
+  /// Follows the particles over appends and removals in order (ParticleSet::trace): to[i] is the new
+  /// index of the listed particle i, or kGone, and the particles the list does not know are the last,
+  /// from the survivors' count to n. A survivor's row keeps its pairs with survivors, renumbered, and
+  /// their values; each block keeps its region and its survivors; the appended particles get blocks
+  /// and regions of their own with empty rows, for the caller to relist (with every row that may have
+  /// one of them as a neighbour).
+  void follow(Neighbours& out, const std::vector<std::uint32_t>& to, std::size_t n);
+  static constexpr std::uint32_t kGone = 0xFFFFFFFFu;
+  /// Rows per block of the list at a build: each block fills its own region, blocks are handed to the
+  /// threads dynamically, so the layout of the list does not depend on the thread count. Removals shrink
+  /// the blocks until the next build.
   static constexpr std::size_t kRowsPerBlock = 64;
+  std::size_t blocks() const { return found_.size(); }
+  /// Rows of block b: [blockStart(b), blockStart(b + 1)).
+  std::size_t blockStart(std::size_t b) const { return blockStart_[b]; }
 
  private:
   /// Lists the neighbours j of particles [lo, hi) from slot `base` on, at most `capacity` of them;
   /// returns the number found (which may exceed the capacity).
+  /// `row`: the calling thread's scratch for one row's candidates.
   std::size_t fillBlock(const ParticleSet& ps, Neighbours& out, std::size_t lo, std::size_t hi,
-                        std::size_t base, std::size_t capacity, double radius) const;
+                        std::size_t base, std::size_t capacity, double radius, std::vector<std::uint32_t>& row) const;
+  /// One scratch row per thread of the largest team.
+  void sizeScratch();
   /// Cuts the rows into one range of whole blocks a thread of OpenMP's team, of about equal work (the
   /// blocks' pairs as last listed, and kRowWork a row).
   void cutRows(Neighbours& out, std::size_t n) const;
@@ -114,6 +129,10 @@ class NeighbourSearch {
   std::vector<std::size_t> capacity_;  // per block of rows, from the previous build
   std::vector<std::size_t> base_;      // first slot of each block's region at the last build
   std::vector<std::size_t> found_;     // pairs of each block at its last listing
+  std::vector<std::size_t> blockStart_; // first row of each block, and the row count
+  std::vector<std::vector<std::uint32_t>> rows_;  // per thread: fillBlock's candidates of a row
+  std::vector<std::size_t> startScratch_;
+  std::vector<std::uint32_t> beginScratch_, endScratch_;
   double cellEdge_ = 0.0;              // m, of the last build's grid
 };
 

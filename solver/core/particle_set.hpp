@@ -49,6 +49,13 @@ struct ParticleSet {
   /// Changes whenever particles are added, removed or reordered (resize, add, removeIf, permute): data
   /// indexed by particle (the neighbour list) that was made for another layout is stale.
   std::uint64_t layout = 0;
+  /// Within one lineage the particles have only been appended (add) and removed in order (removeIf), and
+  /// trace[i] names particle i: it ascends with the index, a survivor keeps its number, an appended
+  /// particle takes a number above all before. Data indexed by particle can then follow them instead of
+  /// being made anew (the neighbour list over an inflow and an outflow). Any other change (resize,
+  /// permute) starts a new lineage, numbered by index.
+  std::uint64_t lineage = 0;
+  std::vector<std::uint32_t> trace;
 
   std::size_t size() const { return x.size(); }
   bool isFluid(std::size_t i) const { return kind[i] == Kind::Fluid; }
@@ -70,6 +77,9 @@ struct ParticleSet {
   void removeIf(const std::vector<std::uint8_t>& remove);
 
  private:
+  void grow(std::size_t n);
+  void reorder(std::span<const std::uint32_t> order);
+  std::uint32_t nextTrace_ = 0;  // the number of the next particle appended in this lineage
   std::vector<double> scratchReal_;
   std::vector<std::uint8_t> scratchByte_;
   std::vector<Kind> scratchKind_;

@@ -26,24 +26,34 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> listed(const Neighbours& nb, s
   return out;
 }
 
-TEST(CellList, PairsEqualBruteForce) {
-  const Kernel kernel(KernelType::CubicSpline, 0.012);
-  const ParticleSet ps = randomParticles(3000, 1.0, 0.4, 42);
-  Neighbours nb;
-  NeighbourSearch search;
-  search.build(ps, kernel, nb);
-
+std::set<std::pair<std::uint32_t, std::uint32_t>> bruteForce(const ParticleSet& ps, double radius) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> brute;
-  const double s2 = kernel.support() * kernel.support();
   for (std::size_t i = 0; i < ps.size(); ++i)
     for (std::size_t j = 0; j < ps.size(); ++j) {
       if (i == j || (ps.isBoundary(i) && ps.isBoundary(j))) continue;
       const double dx = ps.x[i] - ps.x[j], dz = ps.z[i] - ps.z[j];
-      if (dx * dx + dz * dz < s2) brute.insert({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+      if (dx * dx + dz * dz < radius * radius) brute.insert({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
     }
-  EXPECT_EQ(listed(nb, ps.size()), brute);
-  EXPECT_EQ(nb.pairs, brute.size());
-  ASSERT_GT(brute.size(), 3000u);  // the sample is dense enough to test something
+  return brute;
+}
+
+/// A fresh search of the particles, expected to list the pairs of brute force; with their count.
+std::pair<Neighbours, std::size_t> searchAgainstBruteForce(const ParticleSet& ps, const Kernel& kernel) {
+  std::pair<Neighbours, std::size_t> out;
+  NeighbourSearch search;
+  search.build(ps, kernel, out.first);
+  const auto brute = bruteForce(ps, kernel.support());
+  EXPECT_EQ(listed(out.first, ps.size()), brute);
+  EXPECT_EQ(out.first.pairs, brute.size());
+  out.second = brute.size();
+  return out;
+}
+
+TEST(CellList, PairsEqualBruteForce) {
+  const Kernel kernel(KernelType::CubicSpline, 0.012);
+  const ParticleSet ps = randomParticles(3000, 1.0, 0.4, 42);
+  const auto [nb, pairs] = searchAgainstBruteForce(ps, kernel);
+  ASSERT_GT(pairs, 3000u);  // the sample is dense enough to test something
 
   // Kernel values stored with each pair.
   for (std::size_t i = 0; i < ps.size(); i += 97)
@@ -54,6 +64,21 @@ TEST(CellList, PairsEqualBruteForce) {
       EXPECT_NEAR(nb.w[k], w, 1e-12 * w);
       EXPECT_NEAR(nb.f[k], kernel.f(r), 1e-12 * std::abs(kernel.f(r)));
     }
+}
+
+TEST(CellList, PairsEqualBruteForceWhereRowsOutgrowTheFirstGuess) {
+  // A clump about 40 times denser than a lattice of the kernel's dr: every block overflows the first
+  // capacity guess (32 pairs a row) and is filled again with the room it needed, and the rows of several
+  // hundred candidates outgrow any first scratch.
+  const Kernel kernel(KernelType::CubicSpline, 0.012);
+  const ParticleSet ps = randomParticles(2000, 0.06, 0.05, 3);
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    const auto [nb, pairs] = searchAgainstBruteForce(ps, kernel);
+    ASSERT_GT(pairs, 200u * ps.size());  // rows far beyond the first guess
+    for (std::size_t i = 0; i < ps.size(); ++i) ASSERT_TRUE(std::is_sorted(nb.j.begin() + nb.begin[i], nb.j.begin() + nb.end[i]));
+  }
+  omp_set_num_threads(omp_get_num_procs());
 }
 
 TEST(CellList, RowsDoNotDependOnTheThreadCount) {

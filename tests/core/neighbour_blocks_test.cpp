@@ -13,24 +13,10 @@
 #include <vector>
 
 #include "core/neighbour_list.hpp"
+#include "list_rows.hpp"
 
 namespace sedsph {
 namespace {
-
-/// One listed pair with its values.
-struct Entry {
-  std::uint32_t j;
-  double w, f;
-  bool operator==(const Entry&) const = default;
-};
-
-/// The pairs of row i inside the support (values not both zero), in list order.
-std::vector<Entry> row(const Neighbours& nb, std::size_t i) {
-  std::vector<Entry> out;
-  for (std::uint32_t k = nb.begin[i]; k < nb.end[i]; ++k)
-    if (nb.w[k] != 0.0 || nb.f[k] != 0.0) out.push_back({nb.j[k], nb.w[k], nb.f[k]});
-  return out;
-}
 
 TEST(NeighbourBlocks, KeptListEqualsAFreshSearchAndRelistsOnlyWhereParticlesRun) {
   constexpr double kDr = 0.01, kH = 1.2 * kDr;
@@ -65,7 +51,7 @@ TEST(NeighbourBlocks, KeptListEqualsAFreshSearchAndRelistsOnlyWhereParticlesRun)
     NeighbourSearch search;
     search.build(ps, kernel, fresh);
     for (std::size_t i = 0; i < ps.size(); ++i) {
-      const std::vector<Entry> kept = row(list.pairs(), i), truth = row(fresh, i);
+      const std::vector<test::ListEntry> kept = test::supportRow(list.pairs(), i), truth = test::supportRow(fresh, i);
       ASSERT_EQ(kept, truth) << "evaluation " << evaluation << " row " << i;
       compared += truth.size();
     }
