@@ -9,5 +9,6 @@ inline constexpr int kExitOk = 0;        // complete
 inline constexpr int kExitBadInput = 2;  // bad scene, option or input file; nothing written
 inline constexpr int kExitUnstable = 3;  // the watchdog stopped the run (diagnosis in DIR/failure/)
 inline constexpr int kExitIo = 4;        // a file could not be read or written (path and OS error printed)
+inline constexpr int kExitStopped = 5;   // sph-solve stopped by a signal, at a checkpoint that continues it
 
 }  // namespace sedsph

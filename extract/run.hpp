@@ -17,7 +17,7 @@ struct FrameEntry {
 /// What extract uses from summary.json.
 struct RunSummary {
   std::filesystem::path file;
-  std::string status;              // "running" | "complete" | "failed"
+  std::string status;              // "running" | "complete" | "stopped" | "failed"
   std::string caseName;
   double dr = 0.0;                 // m
   double timeEnd = 0.0;            // s

@@ -105,6 +105,7 @@ sedsph_layer(run
   run/run_log.cpp
   run/run_output.cpp
   run/runner.cpp
+  run/stop_request.cpp
   run/run_scene.cpp
   run/summary.cpp
   run/thread_choice.cpp)

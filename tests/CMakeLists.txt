@@ -41,8 +41,9 @@ sedsph_test(core_tests unit
 # The neighbour list kept over steps gives the bytes of a search per evaluation (two runs of a dam break).
 sedsph_test(core_case_tests cases core/neighbour_reuse_test.cpp)
 sedsph_test(integrate_tests cases integrate/motion_test.cpp integrate/time_scheme_test.cpp)
-# The run's own choice of threads: its logic on a model machine, and a run that switches gives the bytes of one.
-sedsph_test(run_tests cases run/thread_choice_test.cpp)
+# The run's own choice of threads: its logic on a model machine, and a run that switches gives the bytes of one;
+# a run stopped by a signal resumes to the bytes of an uninterrupted one.
+sedsph_test(run_tests cases run/thread_choice_test.cpp run/stop_test.cpp)
 # Where the threads of a team run: a CPU each for a full team, all CPUs for a smaller one.
 sedsph_test(parallel_tests unit parallel/thread_pinning_test.cpp)
 sedsph_test(io_tests io

@@ -15,7 +15,8 @@ import sys
 from . import REPO_DIR, StudyError, runinfo
 
 COMPLETE, FRESH, RESUME, EXTEND, RESTART = "complete", "fresh", "resume", "extend", "restart"
-EXIT_MEANING = {2: "bad input", 3: "the run went unstable (see DIR/failure/diagnosis.txt)", 4: "an I/O failure"}
+EXIT_MEANING = {2: "bad input", 3: "the run went unstable (see DIR/failure/diagnosis.txt)", 4: "an I/O failure",
+                5: "stopped by a signal, with a checkpoint that the next study run resumes"}
 END_TOLERANCE_S = 1e-9
 PROGRESS_S = 30   # seconds between the solver's progress lines in the study log
 

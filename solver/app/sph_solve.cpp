@@ -9,6 +9,7 @@
 #include "effects/registry.hpp"
 #include "parallel/comm.hpp"
 #include "run/runner.hpp"
+#include "run/stop_request.hpp"
 
 namespace {
 
@@ -74,5 +75,6 @@ int main(int argc, char** argv) {
     opt.out = restartDir;
     opt.restart = true;
   }
+  sedsph::catchStopSignals();  // Ctrl-C or a batch system's SIGTERM: a checkpoint, then exit 5
   return sedsph::runScene(opt);
 }

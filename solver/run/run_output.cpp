@@ -102,6 +102,17 @@ void RunOutput::writeOutput() {
   }
 }
 
+void RunOutput::writeCheckpointNow() {
+  reduceStats();
+  updateTotals();
+  if (comm_.distributed() && totals_.total >= sim_.scene().output.gatherBelow) {
+    writeCheckpointParts(dir_ + "/checkpoint/" + checkpointName(st_.step), sim_, savedState(), comm_);
+    onRoot(false, [&] { removeOldCheckpoints(); });
+  } else {
+    onRoot(true, [&] { writeCheckpointKeeping(); });
+  }
+}
+
 FrameInfo RunOutput::frameInfo() const {
   const Scene& s = sim_.scene();
   return {st_.time, s.dr, s.h(), s.caseName, &sim_.phases(), s.output.fields, s.output.float64, s.output.compressionLevel};

@@ -44,7 +44,10 @@ class RunOutput {
   /// Writes a frame of the state last evaluated, after the Output effects (fields only frames show), with
   /// its .pvd entry, the checkpoint and the summary.
   void writeOutput();
-  /// summary.json with `status` (running | complete | failed) and, when failed, the diagnosis.
+  /// A checkpoint of the state as it stands between two frames (a stop asked for), gathered or in parts as
+  /// the frames are.
+  void writeCheckpointNow();
+  /// summary.json with `status` (running | complete | stopped | failed) and, when stopped or failed, why.
   void writeSummary(const std::string& status, const std::string& failure = "");
   /// The end of a complete run: the summary, the decomposition's share, the cost per effect, where to look.
   void finish();

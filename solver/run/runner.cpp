@@ -18,6 +18,7 @@
 #include "run/run_dir.hpp"
 #include "run/run_log.hpp"
 #include "run/run_output.hpp"
+#include "run/stop_request.hpp"
 #include "run/summary.hpp"
 #include "run/thread_choice.hpp"
 
@@ -102,12 +103,15 @@ class Runner {
       if (auto line = progress.update(st_.time, st_.step, lim.dt, lim.criterion); !line.empty()) log_.line(line);
       const bool lastStep = opt_.maxSteps > 0 && ++sessionSteps_ >= opt_.maxSteps;  // --steps: end here
       if (lastStep) out_.setEndTime(st_.time);
-      if (lastStep || st_.time >= target * (1.0 - kTimeEps) - kTimeEps * ts.outputInterval) {
+      const bool frame = lastStep || st_.time >= target * (1.0 - kTimeEps) - kTimeEps * ts.outputInterval;
+      if (frame) {
         sim_.evaluate(st_.time, 0.0);  // closure fields of the state written; reused by the next step
         evaluated_ = true;
         out_.writeOutput();
       }
       if (lastStep) break;
+      const bool more = st_.time < ts.end * (1.0 - kTimeEps);  // a run at its end completes
+      if (comm_.any(stopSignal() != 0) && more && (frame || !carriesRates())) return stop(frame);
     }
     out_.finish();
     return kExitOk;
@@ -230,6 +234,34 @@ class Runner {
     return kExitUnstable;
   }
 
+  /// The one-evaluation scheme starts a step from the previous corrector's rates, which no checkpoint
+  /// holds: a stop asked for waits for the next frame, whose state is evaluated afresh (as a restart does).
+  bool carriesRates() {
+    if (sim_.scene().time.scheme != TimeScheme::OneEvaluation) return false;
+    if (!stopNoted_)
+      log_.line("sph-solve: " + std::string(stopSignalName(stopSignal())) + " at t = " + std::to_string(st_.time) +
+                " s: the one-evaluation scheme stops at its next frame, t = " + std::to_string(st_.nextOutput) +
+                " s (a checkpoint between frames would lose its last rates); a second signal stops it at once, "
+                "without a checkpoint after the last frame");
+    stopNoted_ = true;
+    return true;
+  }
+
+  /// A stop asked for by a signal (run/stop_request.hpp): the checkpoint of this step (a frame has just
+  /// written its own), the summary "stopped", and how to continue.
+  int stop(bool atFrame) {
+    if (!atFrame) out_.writeCheckpointNow();
+    std::ostringstream os;
+    os << "stopped by " << (stopSignal() != 0 ? stopSignalName(stopSignal()) : "a signal to another rank")
+       << " at t = " << st_.time << " s, step " << st_.step << ", with a checkpoint there; sph-solve "
+       << sim_.scene().path << " --restart " << dir_ << (opt_.end ? " --end " + std::to_string(*opt_.end) : "")
+       << " continues the run to the bytes of an uninterrupted one";
+    out_.updateTotals();
+    out_.onRoot(false, [&] { out_.writeSummary("stopped", os.str()); });
+    log_.line("sph-solve: " + os.str());
+    return kExitStopped;
+  }
+
   const RunOptions& opt_;
   Simulation& sim_;
   std::string dir_;
@@ -241,6 +273,7 @@ class Runner {
   RunOutput out_;  // after st_, log_ and choice_, which it refers to
   long sessionSteps_ = 0;
   bool evaluated_ = true;
+  bool stopNoted_ = false;  // a stop asked for was logged (the one-evaluation scheme waits for its frame)
   const Comm& comm_ = Comm::world();
 };
 

@@ -23,7 +23,8 @@ struct RunOptions {
   long maxSteps = 0;  // > 0: end after this many steps, as if --end were the time then reached (smoke tests)
 };
 
-/// Exit codes: 0 complete, 2 bad input (scene, options), 3 unstable (watchdog), 4 I/O failure.
+/// Exit codes: 0 complete, 2 bad input (scene, options), 3 unstable (watchdog), 4 I/O failure, 5 stopped by
+/// a signal (run/stop_request.hpp) at a checkpoint.
 int runScene(const RunOptions& options);
 
 }  // namespace sedsph

@@ -113,7 +113,7 @@ std::string summaryJson(const Simulation& sim, const RunState& st, const Summary
     j.endObject();
   }
   j.endArray();
-  if (!c.failure.empty()) j.value("failure", c.failure);
+  if (!c.failure.empty()) j.value(c.status == "stopped" ? "stop" : "failure", c.failure);  // why it ended
   j.endObject();
   return j.str();
 }

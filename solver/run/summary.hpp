@@ -33,7 +33,7 @@ struct SummaryContext {
   int ranks = 1;    // MPI ranks
   double wallSeconds = 0.0;
   double timeEnd = 0.0;
-  std::string failure;  // diagnosis when failed
+  std::string failure;  // diagnosis when failed, the signal and how to continue when stopped ("stop")
   // The cost over the whole run (every session, as wallSeconds): per effect, neighbour search, builds.
   std::vector<EffectTiming> effectSeconds;
   double neighbourSeconds = 0.0;

@@ -41,7 +41,7 @@ TEST(Contracts, TheStudyRunnerExplainsEveryFailureExitCode) {
   const std::string keys = capture("cd '" + scripts + "' && python3 -c 'from sedsph_study.runs import EXIT_MEANING; "
                                    "print(\" \".join(str(k) for k in sorted(EXIT_MEANING)))'");
   std::ostringstream expected;
-  expected << kExitBadInput << " " << kExitUnstable << " " << kExitIo << "\n";
+  expected << kExitBadInput << " " << kExitUnstable << " " << kExitIo << " " << kExitStopped << "\n";
   EXPECT_EQ(keys, expected.str()) << "scripts/sedsph_study/runs.py EXIT_MEANING must name the failure codes of "
                                      "common/exit_codes.hpp";
   EXPECT_EQ(kExitOk, 0);

@@ -15,13 +15,16 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace sedsph::test {
 
@@ -65,15 +68,17 @@ Result runCommand(const std::string& command) {
   return r;
 }
 
-Result solveWithFileSizeLimit(const std::vector<std::string>& args, long maxFileBytes) {
+namespace {
+
+/// Starts sph-solve with these arguments, its stdout and stderr into a pipe (returned in `readEnd`);
+/// `inChild` runs in the child before the exec.
+pid_t spawnSolve(const std::vector<std::string>& args, int& readEnd, void (*inChild)(long), long childArg) {
   int out[2];
   if (pipe(out) != 0) throw std::runtime_error("pipe failed");
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {  // the child: limit, redirect, exec
-    const rlimit limit{static_cast<rlim_t>(maxFileBytes), static_cast<rlim_t>(maxFileBytes)};
-    setrlimit(RLIMIT_FSIZE, &limit);
-    signal(SIGXFSZ, SIG_IGN);
+  if (pid == 0) {  // the child: set up, redirect, exec
+    if (inChild) inChild(childArg);
     dup2(out[1], STDOUT_FILENO);
     dup2(out[1], STDERR_FILENO);
     close(out[0]);
@@ -87,14 +92,52 @@ Result solveWithFileSizeLimit(const std::vector<std::string>& args, long maxFile
     _exit(127);
   }
   close(out[1]);
+  readEnd = out[0];
+  return pid;
+}
+
+/// The child's output to its end and its exit code.
+Result collect(pid_t pid, int readEnd) {
   Result r;
   char buf[4096];
-  for (ssize_t n; (n = read(out[0], buf, sizeof buf)) > 0;) r.output.append(buf, static_cast<std::size_t>(n));
-  close(out[0]);
+  for (ssize_t n; (n = read(readEnd, buf, sizeof buf)) > 0;) r.output.append(buf, static_cast<std::size_t>(n));
+  close(readEnd);
   int status = 0;
   waitpid(pid, &status, 0);
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+void limitFileSize(long maxFileBytes) {
+  const rlimit limit{static_cast<rlim_t>(maxFileBytes), static_cast<rlim_t>(maxFileBytes)};
+  setrlimit(RLIMIT_FSIZE, &limit);
+  signal(SIGXFSZ, SIG_IGN);
+}
+
+/// The stop signals as a user's terminal has them: a background job of a script starts with SIGINT ignored,
+/// which sph-solve keeps (run/stop_request.hpp).
+void defaultStopSignals(long) {
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) signal(s, SIG_DFL);
+}
+
+}  // namespace
+
+Result solveWithFileSizeLimit(const std::vector<std::string>& args, long maxFileBytes) {
+  int readEnd = -1;
+  const pid_t pid = spawnSolve(args, readEnd, limitFileSize, maxFileBytes);
+  return collect(pid, readEnd);
+}
+
+Result solveSignalled(const std::vector<std::string>& args, const std::function<bool()>& ready, int signalNumber,
+                      double timeoutSeconds) {
+  int readEnd = -1;
+  const pid_t pid = spawnSolve(args, readEnd, defaultStopSignals, 0);
+  const auto start = std::chrono::steady_clock::now();
+  // The run must be quiet (--quiet): a child that filled the pipe while nobody reads it would wait forever.
+  while (!ready() && std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < timeoutSeconds)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(pid, signalNumber);
+  return collect(pid, readEnd);
 }
 
 Frame readFrame(const std::string& path) {

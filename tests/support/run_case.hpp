@@ -1,5 +1,6 @@
 #pragma once
 // Test support: write scene variants, run sph-solve as a user does, read frames back through VTK.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -27,6 +28,10 @@ Result solve(const std::vector<std::string>& args);
 /// Runs sph-solve with no file larger than `maxFileBytes` (RLIMIT_FSIZE, SIGXFSZ ignored): writes past the
 /// limit fail with EFBIG, as on a full disk.
 Result solveWithFileSizeLimit(const std::vector<std::string>& args, long maxFileBytes);
+/// Runs sph-solve (with --quiet among the arguments) and sends it `signalNumber` once `ready()` holds (polled
+/// every 20 ms) or after the timeout; its output and exit code.
+Result solveSignalled(const std::vector<std::string>& args, const std::function<bool()>& ready, int signalNumber,
+                      double timeoutSeconds = 300.0);
 
 /// One frame read with vtkXMLUnstructuredGridReader.
 struct Frame {
