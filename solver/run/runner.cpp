@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -251,10 +252,12 @@ class Runner {
   /// written its own), the summary "stopped", and how to continue.
   int stop(bool atFrame) {
     if (!atFrame) out_.writeCheckpointNow();
+    std::ostringstream end;  // 15 digits give back any end a user typed
+    if (opt_.end) end << " --end " << std::setprecision(15) << *opt_.end;
     std::ostringstream os;
     os << "stopped by " << (stopSignal() != 0 ? stopSignalName(stopSignal()) : "a signal to another rank")
        << " at t = " << st_.time << " s, step " << st_.step << ", with a checkpoint there; sph-solve "
-       << sim_.scene().path << " --restart " << dir_ << (opt_.end ? " --end " + std::to_string(*opt_.end) : "")
+       << sim_.scene().path << " --restart " << dir_ << end.str()
        << " continues the run to the bytes of an uninterrupted one";
     out_.updateTotals();
     out_.onRoot(false, [&] { out_.writeSummary("stopped", os.str()); });
