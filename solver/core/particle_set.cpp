@@ -17,9 +17,13 @@ std::uint64_t newLineage() {
 
 void ParticleSet::resize(std::size_t n) {
   grow(n);
+  startLineage();
+}
+
+void ParticleSet::startLineage() {
   lineage = newLineage();
-  for (std::size_t i = 0; i < n; ++i) trace[i] = static_cast<std::uint32_t>(i);
-  nextTrace_ = static_cast<std::uint32_t>(n);
+  for (std::size_t i = 0; i < size(); ++i) trace[i] = static_cast<std::uint32_t>(i);
+  nextTrace_ = static_cast<std::uint32_t>(size());
 }
 
 void ParticleSet::grow(std::size_t n) {
@@ -65,9 +69,7 @@ void ParticleSet::removeIf(const std::vector<std::uint8_t>& remove) {
 
 void ParticleSet::permute(std::span<const std::uint32_t> order) {
   reorder(order);
-  lineage = newLineage();
-  for (std::size_t i = 0; i < size(); ++i) trace[i] = static_cast<std::uint32_t>(i);
-  nextTrace_ = static_cast<std::uint32_t>(size());
+  startLineage();
 }
 
 void ParticleSet::reorder(std::span<const std::uint32_t> order) {

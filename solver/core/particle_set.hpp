@@ -79,6 +79,7 @@ struct ParticleSet {
  private:
   void grow(std::size_t n);
   void reorder(std::span<const std::uint32_t> order);
+  void startLineage();  // a new lineage, the particles numbered by index
   std::uint32_t nextTrace_ = 0;  // the number of the next particle appended in this lineage
   std::vector<double> scratchReal_;
   std::vector<std::uint8_t> scratchByte_;
