@@ -57,6 +57,7 @@ sedsph_test(case_tests cases
   cases/dam_break_test.cpp
   cases/determinism_test.cpp
   cases/restart_test.cpp
+  cases/flow_bounds_test.cpp
   cases/watchdog_test.cpp)
 
 # Several MPI ranks give the frames of one (label mpi); without MPI the tests skip, saying so.

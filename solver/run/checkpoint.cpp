@@ -15,10 +15,12 @@ namespace sedsph {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'E', 'D', 'S', 'P', 'H', 'C', 'K'};
-/// Format version: 6 names the phases in the order of their indices; 5 holds the values recorded with each
-/// frame and the cost spent so far (effect, neighbour search), and no free-surface array (it is
-/// free_surface's field); versions 2 (frames without values, cost anew), 4 and 5 are still read.
-constexpr std::uint32_t kVersion = 6;
+/// Format version: 7 holds each phase's largest speed so far; 6 names the phases in the order of their
+/// indices; 5 holds the values recorded with each frame and the cost spent so far (effect, neighbour
+/// search), and no free-surface array (it is free_surface's field); versions 2 (frames without values, cost
+/// anew), 4, 5 and 6 are still read.
+constexpr std::uint32_t kVersion = 7;
+constexpr std::uint32_t kVersionWithoutSpeed = 6;
 constexpr std::uint32_t kVersionWithoutPhaseNames = 5;
 constexpr std::uint32_t kVersionWithoutSurface = 4;
 constexpr std::uint32_t kVersionWithoutCost = 2;
@@ -175,6 +177,7 @@ std::string checkpointBytes(const Simulation& sim, const RunState& st) {
     o.vec(st.rhoRatioMin);
     o.vec(st.rhoRatioMax);
     o.vec(st.massStart);
+    o.vec(st.speedMax);
     const ParticleSet& ps = sim.particles();
     o.pod<std::uint64_t>(ps.size());
     for (const auto* v : {&ps.x, &ps.z, &ps.vx, &ps.vz, &ps.rho, &ps.m, &ps.p, &ps.mu}) o.vec(*v);
@@ -218,13 +221,13 @@ RunState readCheckpoint(const std::string& path, Simulation& sim) {
   is.read(magic, sizeof magic);
   if (!is || std::memcmp(magic, kMagic, sizeof kMagic) != 0) in.fail("not a sedsph checkpoint");
   const auto version = in.pod<std::uint32_t>();
-  if (version != kVersion && version != kVersionWithoutPhaseNames && version != kVersionWithoutSurface &&
-      version != kVersionWithoutCost)
+  if (version != kVersion && version != kVersionWithoutSpeed && version != kVersionWithoutPhaseNames &&
+      version != kVersionWithoutSurface && version != kVersionWithoutCost)
     in.fail("written by another version");
   if (in.str() != sim.scene().root.dump())
     throw SceneError(path + ": the scene has changed since this checkpoint was written; restart needs the "
                      "same scene (use --end to run further)");
-  if (version >= kVersion) {
+  if (version > kVersionWithoutPhaseNames) {
     const auto count = in.pod<std::uint64_t>();
     if (count > kMaxPhases) in.fail(std::to_string(count) + " phases");
     std::vector<std::string> names(count);
@@ -258,12 +261,16 @@ RunState readCheckpoint(const std::string& path, Simulation& sim) {
   in.vec(st.rhoRatioMin, nPhases);
   in.vec(st.rhoRatioMax, nPhases);
   in.vec(st.massStart, nPhases);
+  if (version > kVersionWithoutSpeed)
+    in.vec(st.speedMax, nPhases);
+  else
+    st.speedMax.assign(nPhases, 0.0);  // not recorded: the largest speed counts from the restart
   ParticleSet& ps = sim.particles();
   const auto n = in.pod<std::uint64_t>();
   ps.resize(n);
   for (auto* v : {&ps.x, &ps.z, &ps.vx, &ps.vz, &ps.rho, &ps.m, &ps.p, &ps.mu}) in.vec(*v, n);
   for (auto* v : {&ps.phase, &ps.body, &ps.rigid}) in.vec(*v, n);
-  if (version < kVersion) checkPhaseDensities(path, ps, sim.phases(), sim.scene());
+  if (version <= kVersionWithoutPhaseNames) checkPhaseDensities(path, ps, sim.phases(), sim.scene());
   if (version <= kVersionWithoutSurface) {  // the free-surface flag was a particle array; now free_surface's field
     std::vector<std::uint8_t> surface;
     in.vec(surface, n);

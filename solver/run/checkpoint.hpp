@@ -22,8 +22,10 @@ struct RunState {
   std::vector<PvdSeries::Entry> frames;
   /// What the effects recorded with each frame (Effect::frameValues), one list per entry of `frames`.
   std::vector<std::vector<std::pair<std::string, double>>> frameValues;
-  // Per-phase statistics over the whole run (summary.json): rho/rho0 extremes, mass at the start.
-  std::vector<double> rhoRatioMin, rhoRatioMax, massStart;
+  // Per-phase statistics over the whole run (summary.json): rho/rho0 extremes, mass at the start, and the
+  // largest speed of the phase's fluid particles after any step, m/s (checkpoints before version 7 do not
+  // hold it: a run resumed from one counts it from the restart).
+  std::vector<double> rhoRatioMin, rhoRatioMax, massStart, speedMax;
   // Cost spent before this session (summary.json adds this session's): wall time per effect, s, the
   // neighbour search's time, s, and its list builds. Zero from checkpoints of version 2.
   std::vector<EffectTiming> effectSeconds;

@@ -155,10 +155,11 @@ void RunOutput::listFrame(const std::string& name) {
   st_.nextOutput = nextOutputAfter(sim_.scene().time, st_.time);
 }
 
-/// The per-step density bounds of every rank (min and max: exact in any order).
+/// The per-step density bounds and largest speeds of every rank (min and max: exact in any order).
 void RunOutput::reduceStats() {
   comm_.minimum(st_.rhoRatioMin);
   comm_.maximum(st_.rhoRatioMax);
+  comm_.maximum(st_.speedMax);
 }
 
 /// The run state a checkpoint holds: with the cost so far.
@@ -211,8 +212,23 @@ void RunOutput::finish() {
               " particles moved between ranks at the sorts; " + std::to_string(ghosts) + " ghosts at the end" + share);
   }
   reportTimings();
+  reportFlowBounds();
   log_.line("done: " + std::to_string(st_.step) + " steps, " + std::to_string(st_.frames.size()) +
             " frames; open in ParaView: paraview " + dir_ + "/particles.pvd");
+}
+
+/// The largest speed and density variation each phase reached, against c0 (summary.json has them too).
+void RunOutput::reportFlowBounds() {
+  const auto& phases = sim_.phases();
+  const double c0 = sim_.constants().c0;
+  char buf[200];
+  for (std::size_t p = 0; p < phases.size(); ++p) {
+    if (st_.rhoRatioMin[p] > st_.rhoRatioMax[p]) continue;  // the phase has no particle
+    std::snprintf(buf, sizeof buf, "%s: largest speed %.3g m/s (Mach %.3f with c0 = %.4g m/s), rho/rho0 %.4f to %.4f",
+                  phases[p].name.c_str(), st_.speedMax[p], st_.speedMax[p] / c0, c0, st_.rhoRatioMin[p],
+                  st_.rhoRatioMax[p]);
+    log_.line(buf);
+  }
 }
 
 void RunOutput::reportTimings() {

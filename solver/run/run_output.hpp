@@ -92,6 +92,7 @@ class RunOutput {
   void writeCheckpointKeeping();
   void removeOldCheckpoints();
   void reportTimings();
+  void reportFlowBounds();
 
   Simulation& sim_;
   RunState& st_;

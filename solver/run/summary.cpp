@@ -1,6 +1,7 @@
 #include "run/summary.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "io/json_writer.hpp"
@@ -40,6 +41,7 @@ void startStats(const Simulation& sim, RunState& st) {
   st.rhoRatioMin.assign(n, std::numeric_limits<double>::max());
   st.rhoRatioMax.assign(n, -std::numeric_limits<double>::max());
   st.massStart = massPerPhase(sim);
+  st.speedMax.assign(n, 0.0);
   sampleStats(sim, st);
 }
 
@@ -51,6 +53,8 @@ void sampleStats(const Simulation& sim, RunState& st) {
     const double r = ps.rho[i] / phases[ps.phase[i]].rho0;
     st.rhoRatioMin[ps.phase[i]] = std::min(st.rhoRatioMin[ps.phase[i]], r);
     st.rhoRatioMax[ps.phase[i]] = std::max(st.rhoRatioMax[ps.phase[i]], r);
+    const double speed = std::hypot(ps.vx[i], ps.vz[i]);
+    st.speedMax[ps.phase[i]] = std::max(st.speedMax[ps.phase[i]], speed);
   }
 }
 
@@ -90,6 +94,18 @@ std::string summaryJson(const Simulation& sim, const RunState& st, const Summary
       j.value("min", st.rhoRatioMin[p]).value("max", st.rhoRatioMax[p]);
     else  // the phase has no particle
       j.null("min").null("max");
+    j.endObject();
+  }
+  j.endObject();
+  // The largest speed of each phase's fluid after any step, and over c0: the Mach number the weakly
+  // compressible model assumes small (docs/output-format.md).
+  j.beginObject("largest_speed");
+  for (std::size_t p = 0; p < phases.size(); ++p) {
+    j.beginObject(phases[p].name);
+    if (st.rhoRatioMin[p] <= st.rhoRatioMax[p])
+      j.value("m_per_s", st.speedMax[p]).value("mach", st.speedMax[p] / sim.constants().c0);
+    else  // the phase has no particle
+      j.null("m_per_s").null("mach");
     j.endObject();
   }
   j.endObject();

@@ -1,6 +1,6 @@
 #pragma once
 // The run summary (RUN/summary.json, docs/output-format.md): particles per phase, steps, wall time,
-// per-effect time, dt limiter counts, min/max rho/rho0 and mass per phase, events.
+// per-effect time, dt limiter counts, min/max rho/rho0, largest speed and mass per phase, events.
 #include <string>
 #include <vector>
 
@@ -9,9 +9,10 @@
 
 namespace sedsph {
 
-/// Starts the per-phase statistics of RunState (mass at the start, rho/rho0 extremes). Collective on ranks.
+/// Starts the per-phase statistics of RunState (mass at the start, rho/rho0 extremes, largest speed).
+/// Collective on ranks.
 void startStats(const Simulation& sim, RunState& st);
-/// Folds the current state into the rho/rho0 extremes (called every step).
+/// Folds the current state into the rho/rho0 extremes and the largest speeds (called every step).
 void sampleStats(const Simulation& sim, RunState& st);
 
 /// The fluid's mass per phase, kg per m; on several ranks every rank's, summed in the order of one rank's
