@@ -53,8 +53,10 @@ void sampleStats(const Simulation& sim, RunState& st) {
     const double r = ps.rho[i] / phases[ps.phase[i]].rho0;
     st.rhoRatioMin[ps.phase[i]] = std::min(st.rhoRatioMin[ps.phase[i]], r);
     st.rhoRatioMax[ps.phase[i]] = std::max(st.rhoRatioMax[ps.phase[i]], r);
-    const double speed = std::hypot(ps.vx[i], ps.vz[i]);
-    st.speedMax[ps.phase[i]] = std::max(st.speedMax[ps.phase[i]], speed);
+    // A square root only when the bound rises (rarely, after the first steps): this loop runs every step.
+    const double v2 = ps.vx[i] * ps.vx[i] + ps.vz[i] * ps.vz[i];
+    double& bound = st.speedMax[ps.phase[i]];
+    if (v2 > bound * bound) bound = std::max(bound, std::sqrt(v2));
   }
 }
 
