@@ -223,7 +223,7 @@ void RunOutput::reportFlowBounds() {
   const double c0 = sim_.constants().c0;
   char buf[200];
   for (std::size_t p = 0; p < phases.size(); ++p) {
-    if (st_.rhoRatioMin[p] > st_.rhoRatioMax[p]) continue;  // the phase has no particle
+    if (!phaseSampled(st_, p)) continue;
     std::snprintf(buf, sizeof buf, "%s: largest speed %.3g m/s (Mach %.3f with c0 = %.4g m/s), rho/rho0 %.4f to %.4f",
                   phases[p].name.c_str(), st_.speedMax[p], st_.speedMax[p] / c0, c0, st_.rhoRatioMin[p],
                   st_.rhoRatioMax[p]);

@@ -92,7 +92,7 @@ std::string summaryJson(const Simulation& sim, const RunState& st, const Summary
   j.beginObject("rho_over_rho0");
   for (std::size_t p = 0; p < phases.size(); ++p) {
     j.beginObject(phases[p].name);
-    if (st.rhoRatioMin[p] <= st.rhoRatioMax[p])
+    if (phaseSampled(st, p))
       j.value("min", st.rhoRatioMin[p]).value("max", st.rhoRatioMax[p]);
     else  // the phase has no particle
       j.null("min").null("max");
@@ -104,7 +104,7 @@ std::string summaryJson(const Simulation& sim, const RunState& st, const Summary
   j.beginObject("largest_speed");
   for (std::size_t p = 0; p < phases.size(); ++p) {
     j.beginObject(phases[p].name);
-    if (st.rhoRatioMin[p] <= st.rhoRatioMax[p])
+    if (phaseSampled(st, p))
       j.value("m_per_s", st.speedMax[p]).value("mach", st.speedMax[p] / sim.constants().c0);
     else  // the phase has no particle
       j.null("m_per_s").null("mach");

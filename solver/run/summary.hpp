@@ -12,6 +12,8 @@ namespace sedsph {
 /// Starts the per-phase statistics of RunState (mass at the start, rho/rho0 extremes, largest speed).
 /// Collective on ranks.
 void startStats(const Simulation& sim, RunState& st);
+/// Whether phase p has had a particle to sample (its statistics are then numbers, else null).
+inline bool phaseSampled(const RunState& st, std::size_t p) { return st.rhoRatioMin[p] <= st.rhoRatioMax[p]; }
 /// Folds the current state into the rho/rho0 extremes and the largest speeds (called every step).
 void sampleStats(const Simulation& sim, RunState& st);
 

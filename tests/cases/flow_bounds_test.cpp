@@ -43,21 +43,17 @@ output_interval = 0.05
 fields = ["velocity"]
 )";
 
-double number(const std::string& json, const std::string& outer, const std::string& key) {
-  return std::stod(test::summaryValue(json, outer, key).value_or("nan"));
-}
-
 TEST(FlowBounds, FreeFallReportsGTimesTAndItsMachNumber) {
   const std::string dir = test::scratchDir("flow_bounds");
   const std::string scene = test::writeFile(dir, "free_fall.toml", kFreeFall);
   const test::Result r = test::solve({scene, "--out", dir + "/run", "--threads", "1"});
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const std::string json = test::readText(dir + "/run/summary.json");
-  const double speed = number(json, "largest_speed", "m_per_s"), c0 = number(json, "", "c0");
+  const double speed = test::summaryNumber(json, "largest_speed", "m_per_s"), c0 = test::summaryNumber(json, "", "c0");
   // Every step adds dt g to the speed: the sum of some 250 steps is g t_end to a few ulps of each, far
   // below the 10 significant digits summary.json writes (the tolerance: 1e-9 of the value).
   EXPECT_NEAR(speed, kG * kEnd, 1e-9 * kG * kEnd);
-  EXPECT_NEAR(number(json, "largest_speed", "mach"), speed / c0, 1e-9 * speed / c0);
+  EXPECT_NEAR(test::summaryNumber(json, "largest_speed", "mach"), speed / c0, 1e-9 * speed / c0);
   EXPECT_GT(c0, 0.0);
   // The log says it too, with c0.
   EXPECT_NE(r.output.find("water: largest speed 0.981 m/s (Mach "), std::string::npos) << r.output;

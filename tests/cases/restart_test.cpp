@@ -20,10 +20,6 @@ std::string smallTank(const std::string& dir) {
                        "[resolution]\ndr = 0.02\n[time]\nend = 0.1\noutput_interval = 0.01\n");
 }
 
-double number(const std::string& json, const std::string& outer, const std::string& key) {
-  return std::stod(test::summaryValue(json, outer, key).value_or("nan"));
-}
-
 TEST(Restart, ATruncatedLatestCheckpointFallsBackToTheOneBefore) {
   const std::string dir = test::scratchDir("restart_truncated");
   const std::string scene = smallTank(dir);
@@ -66,17 +62,17 @@ TEST(Restart, SummaryCostCountsEverySession) {
   ASSERT_EQ(test::solve({scene, "--restart", dir + "/split", "--threads", "1", "--quiet"}).exitCode, 0);
   const std::string whole = test::readText(dir + "/whole/summary.json"), split = test::readText(dir + "/split/summary.json");
   // The same steps give the same builds, but for the one a resumed run needs (it has no list to keep).
-  const double builds = number(split, "", "neighbour_builds");
-  EXPECT_GE(builds, number(whole, "", "neighbour_builds"));
-  EXPECT_LE(builds, number(whole, "", "neighbour_builds") + 1);
-  EXPECT_GE(number(split, "", "neighbour_search_seconds"), number(first, "", "neighbour_search_seconds"));
+  const double builds = test::summaryNumber(split, "", "neighbour_builds");
+  EXPECT_GE(builds, test::summaryNumber(whole, "", "neighbour_builds"));
+  EXPECT_LE(builds, test::summaryNumber(whole, "", "neighbour_builds") + 1);
+  EXPECT_GE(test::summaryNumber(split, "", "neighbour_search_seconds"), test::summaryNumber(first, "", "neighbour_search_seconds"));
   // The wall time a checkpoint carries is the run's at the moment it was written, so the first part's
   // closing work after it (its summary, log and files) is not in the resumed total: under load that tail
   // (a descheduled core: tens of ms) can exceed the resumed tenth of the run, and the total fall a little
   // below the first part's (seen: 0.133 s against 0.137 s, and 0.364 s against 0.39 s beside a long run). A
   // total of this session alone would hold a ninth of the steps; the neighbour and effect seconds, which
   // only steps add to, are compared in full.
-  EXPECT_GE(number(split, "", "wall_seconds"), 0.5 * number(first, "", "wall_seconds"));
+  EXPECT_GE(test::summaryNumber(split, "", "wall_seconds"), 0.5 * test::summaryNumber(first, "", "wall_seconds"));
   for (const char* effect : {"tait_eos", "wall_boundary", "free_surface", "gravity"}) {
     const auto at = [&](const std::string& json) {
       const auto pos = json.find("\"name\": \"" + std::string(effect) + "\"");

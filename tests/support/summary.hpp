@@ -25,6 +25,11 @@ inline std::optional<std::string> summaryValue(const std::string& json, const st
   return v;
 }
 
+/// The number of `"key": value` as summaryValue finds it; NaN where it is missing.
+inline double summaryNumber(const std::string& json, const std::string& outer, const std::string& key) {
+  return std::stod(summaryValue(json, outer, key).value_or("nan"));
+}
+
 /// Every value of `"key": number` in the order written: a per-frame series of "frame_values".
 inline std::vector<double> summarySeries(const std::string& json, const std::string& key) {
   std::vector<double> out;
