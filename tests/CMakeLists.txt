@@ -123,7 +123,8 @@ sedsph_test(rheology_unit_tests unit
   effects/bingham_closure_test.cpp
   effects/sps_turbulence_test.cpp
   effects/particle_shifting_test.cpp
-  effects/catalogue_test.cpp)
+  effects/catalogue_test.cpp
+  effects/effect_timings_test.cpp)
 sedsph_test(rheology_case_tests cases
   effects/bingham_poiseuille_test.cpp
   cases/granular_column_test.cpp

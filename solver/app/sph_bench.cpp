@@ -1,5 +1,6 @@
 // sph-bench: particle-steps per second of a scene (default cases/dam_break_dry), after a warm-up,
-// for each thread count asked, with the share of each effect and of the neighbour search.
+// for each thread count asked, with the share of each effect, of the velocity gradient the effects share
+// and of the neighbour search (and the part of it that computes the pairs' kernel values).
 //   sph-bench [SCENE...] [--steps N] [--warmup N] [--threads 1,2] [--auto] [--load N] [--scaling] [--per-effect]
 //             [--from RUN_DIR]
 // --scaling also runs each scene at dr/2 and dr/4 (one thread) and prints the cost per particle-step:
@@ -37,7 +38,7 @@
 namespace {
 
 struct Figures {
-  double seconds = 0.0, neighbourSeconds = 0.0;
+  double seconds = 0.0, neighbourSeconds = 0.0, kernelSeconds = 0.0;  // kernelSeconds: of neighbourSeconds
   double pairs = 0.0;  // mean pairs per evaluation
   std::vector<sedsph::EffectTiming> effects;
 };
@@ -101,7 +102,7 @@ Figures measure(const std::string& scenePath, const std::string& label, int thre
   const double tMeasured = t;  // s, the simulated time the measured steps start from
   const long oneBefore = choice.stepsOnOne();
   const auto before = sim.timings();
-  const double nbBefore = sim.neighbourSeconds();
+  const double nbBefore = sim.neighbourSeconds(), kernelBefore = sim.kernelSeconds();
   const long sentBefore = slabs ? slabs->valuesSent() : 0;
   const double exchangeBefore = slabs ? slabs->seconds() : 0.0;
   comm.barrier();
@@ -111,8 +112,12 @@ Figures measure(const std::string& scenePath, const std::string& label, int thre
   Figures f;
   f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   f.neighbourSeconds = sim.neighbourSeconds() - nbBefore;
+  f.kernelSeconds = sim.kernelSeconds() - kernelBefore;
   f.effects = sim.timings();
-  for (std::size_t e = 0; e < f.effects.size(); ++e) f.effects[e].seconds -= before[e].seconds;
+  // By name: a line first timed during the measured steps (none before) starts from zero.
+  for (auto& e : f.effects)
+    for (const auto& b : before)
+      if (b.name == e.name) e.seconds -= b.seconds;
   f.pairs = static_cast<double>(sim.neighbours().pairs);
   const std::string count = threads > 0 ? std::to_string(threads)
                                          : "auto (" + std::to_string(choice.stepsOnOne() - oneBefore) + " steps on 1)";
@@ -139,7 +144,8 @@ Figures measure(const std::string& scenePath, const std::string& label, int thre
   if (slabs && !comm.root()) return f;  // rank 0 prints the shares of its own work
   double accounted = f.neighbourSeconds;
   for (const auto& e : f.effects) accounted += e.seconds;
-  std::printf("    %-22s %5.1f %%\n", "neighbour search", 100.0 * f.neighbourSeconds / f.seconds);
+  std::printf("    %-22s %5.1f %%  (of which the pairs' kernel values, W and F, %.1f %%)\n", "neighbour search",
+              100.0 * f.neighbourSeconds / f.seconds, 100.0 * f.kernelSeconds / f.seconds);
   for (const auto& e : f.effects) std::printf("    %-22s %5.1f %%\n", e.name.c_str(), 100.0 * e.seconds / f.seconds);
   std::printf("    %-22s %5.1f %%\n", "integrator and rest", 100.0 * (f.seconds - accounted) / f.seconds);
   return f;

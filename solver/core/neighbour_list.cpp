@@ -1,6 +1,7 @@
 #include "core/neighbour_list.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace sedsph {
@@ -128,7 +129,7 @@ void NeighbourList::keep(const ParticleSet& ps) {
     zValues_[i] = ps.z[i];
   }
   // A position gone non-finite: the values only (as many as can be computed); the watchdog stops the run.
-  if (!finite) return NeighbourSearch::refresh(ps, kernel_, nb_, nullptr);
+  if (!finite) return refresh(ps, nullptr);
   boundBlocks(ps);
   if (std::find(marked_.begin(), marked_.end(), 1) != marked_.end()) {
     if (!search_.relist(ps, nb_, marked_)) {  // a block outgrew its region: a new list, with room
@@ -147,7 +148,13 @@ void NeighbourList::keep(const ParticleSet& ps) {
     for (std::size_t b = 0; b < marked_.size(); ++b)
       if (marked_[b]) closed_[b] = 0.0, ++relistedBlocks_;
   }
-  NeighbourSearch::refresh(ps, kernel_, nb_, moved_.data());
+  refresh(ps, moved_.data());
+}
+
+void NeighbourList::refresh(const ParticleSet& ps, const std::uint8_t* moved) {
+  const auto t0 = std::chrono::steady_clock::now();
+  NeighbourSearch::refresh(ps, kernel_, nb_, moved);
+  refreshSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void NeighbourList::update(const ParticleSet& ps) {

@@ -36,6 +36,9 @@ class NeighbourList {
   long relists() const { return relists_; }  // relistings of some blocks between builds
   long relistedBlocks() const { return relistedBlocks_; }  // blocks relisted by them
   long follows() const { return follows_; }  // lists kept over appends and removals (ParticleSet::trace)
+  /// Wall time spent computing the pairs' kernel values (W, F) so far, builds and refreshes, s: the part of
+  /// update() that any SPH code spends, with a list or without.
+  double kernelSeconds() const { return refreshSeconds_ + search_.buildRefreshSeconds(); }
   /// The edge of the search grid, which is also the grid to sort the particles by (so that a list built
   /// right after the sort has its rows ascending already), m.
   double gridEdge() const;
@@ -78,6 +81,9 @@ class NeighbourList {
   std::vector<std::uint32_t> to_;        // follow(): new index of each listed particle
   std::size_t freshFrom_ = static_cast<std::size_t>(-1);  // particles appended since the last evaluation: [freshFrom_, n)
   long follows_ = 0;
+  double refreshSeconds_ = 0.0;          // s, keep()'s refreshes
+  /// The values for the current positions (NeighbourSearch::refresh), timed.
+  void refresh(const ParticleSet& ps, const std::uint8_t* moved);
   double skin_ = -1.0;                   // skin of the last build, m (< 0: none)
   long builds_ = 0;
 };

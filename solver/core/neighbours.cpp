@@ -1,6 +1,7 @@
 #include "core/neighbours.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace sedsph {
@@ -175,7 +176,9 @@ void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbo
   out.pairs = 0;
   for (std::size_t f : found) out.pairs += f;
   cutRows(out, n);
+  const auto t0 = std::chrono::steady_clock::now();
   refresh(ps, kernel, out);
+  buildRefreshSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void NeighbourSearch::follow(Neighbours& out, const std::vector<std::uint32_t>& to, std::size_t n) {

@@ -109,6 +109,8 @@ class NeighbourSearch {
   /// threads dynamically, so the layout of the list does not depend on the thread count. Removals shrink
   /// the blocks until the next build.
   static constexpr std::size_t kRowsPerBlock = 64;
+  /// Wall time of the kernel values computed by build() so far, s (a benchmark's share of the search).
+  double buildRefreshSeconds() const { return buildRefreshSeconds_; }
   std::size_t blocks() const { return found_.size(); }
   /// Rows of block b: [blockStart(b), blockStart(b + 1)).
   std::size_t blockStart(std::size_t b) const { return blockStart_[b]; }
@@ -134,6 +136,7 @@ class NeighbourSearch {
   std::vector<std::size_t> startScratch_;
   std::vector<std::uint32_t> beginScratch_, endScratch_;
   double cellEdge_ = 0.0;              // m, of the last build's grid
+  double buildRefreshSeconds_ = 0.0;   // s
 };
 
 }  // namespace sedsph

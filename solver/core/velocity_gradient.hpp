@@ -7,6 +7,7 @@
 // A row at rest among neighbours at rest (the frozen grains inside a bed: u = w = 0 exactly) is not
 // summed: each of its terms is c (0 - 0) r = +-0, and a sum of signed zeros begun at +0 is +0, so writing
 // +0 gives the bits of the sum.
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -22,19 +23,31 @@ struct VelocityGradient {
   void compute(const ParticleSet& ps, const Neighbours& nb);
 };
 
-/// Computes on first use after invalidate(); the Simulation invalidates it at every evaluation.
+/// Computes on first use after invalidate(); the Simulation invalidates it at every evaluation. It keeps
+/// the time of its computations, so that the one effect that asks first is not charged for what the others
+/// share (the Simulation's timings give it a line of its own).
 class LazyVelocityGradient {
  public:
   void invalidate() { valid_ = false; }
   const VelocityGradient& get(const ParticleSet& ps, const Neighbours& nb) {
-    if (!valid_) grad_.compute(ps, nb);
+    ++reads_;
+    if (valid_) return grad_;
+    const auto t0 = std::chrono::steady_clock::now();
+    grad_.compute(ps, nb);
+    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     valid_ = true;
     return grad_;
   }
+  /// Wall time of the computations so far, s.
+  double seconds() const { return seconds_; }
+  /// Calls of get() so far (computed or not): which effects read the gradient.
+  long reads() const { return reads_; }
 
  private:
   VelocityGradient grad_;
   bool valid_ = false;
+  double seconds_ = 0.0;
+  long reads_ = 0;
 };
 
 }  // namespace sedsph

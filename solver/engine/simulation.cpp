@@ -78,6 +78,7 @@ Simulation::Simulation(Scene scene)
                                       "pressure and the fluid would pass through them");
   for (auto& e : effects_) e->declareFields(ps_.extra);
   effectSeconds_.assign(effects_.size(), 0.0);
+  readsGradient_.assign(effects_.size(), false);
   fused_.assign(effects_.size(), false);
   termOf_.assign(effects_.size(), -1);
   if (scene_.initialPressure == InitialPressure::Hydrostatic) initialiseHydrostatic(scene_, phases_, ps_);
@@ -122,9 +123,9 @@ void Simulation::runForces(StepContext& ctx, bool checkEach, std::string& culpri
   // Body forces: the Force-stage effects with work of their own, in catalogue order.
   for (std::size_t e = 0; e < effects_.size(); ++e) {
     if (effects_[e]->stage() != Stage::Force || termOf_[e] >= 0) continue;
-    const auto t0 = Clock::now();
+    const EffectClock clock = startClock();
     effects_[e]->apply(ctx);
-    effectSeconds_[e] += since(t0);
+    charge(e, clock);
     check(e);
   }
   // Then the pair terms in the list's order: in one pass, or (per_effect, and for the watchdog's diagnosis,
@@ -146,14 +147,25 @@ void Simulation::runForces(StepContext& ctx, bool checkEach, std::string& culpri
     }
 }
 
+Simulation::EffectClock Simulation::startClock() const {
+  return {Clock::now(), gradient_.seconds(), gradient_.reads()};
+}
+
+void Simulation::charge(std::size_t e, const EffectClock& clock) {
+  // The velocity gradient is computed by the first effect of an evaluation to ask for it and read by the
+  // others: its time is its own line (timings()), not the first reader's.
+  effectSeconds_[e] += since(clock.start) - (gradient_.seconds() - clock.gradientSeconds);
+  if (gradient_.reads() != clock.gradientReads) readsGradient_[e] = true;
+}
+
 void Simulation::runStage(Stage stage, StepContext& ctx, bool checkEach, std::string& culprit) {
   if (stage == Stage::Force) return runForces(ctx, checkEach, culprit);
   for (std::size_t e = 0; e < effects_.size(); ++e) {
     if (effects_[e]->stage() != stage) continue;
-    const auto t0 = Clock::now();
+    const EffectClock clock = startClock();
     effects_[e]->apply(ctx);
     if (decomposition_ && stage == Stage::PostStep) decomposition_->adopt(ps_);  // keys for what it added
-    effectSeconds_[e] += since(t0);
+    charge(e, clock);
     // The watchdog's diagnosis (checkEach) checks after every effect, so that it can name one.
     if (checkEach && culprit.empty() && nonFiniteOnAnyRank()) culprit = std::string(effects_[e]->name());
   }
@@ -247,6 +259,10 @@ std::vector<EffectTiming> Simulation::timings() const {
     if (!fused_[e] || effectSeconds_[e] > 0.0) out.push_back({std::string(effects_[e]->name()), effectSeconds_[e]});
   }
   if (!pass.empty()) out.push_back({"pair pass (" + pass + ")", pairPassSeconds_});
+  std::string readers;
+  for (std::size_t e = 0; e < effects_.size(); ++e)
+    if (readsGradient_[e]) readers += (readers.empty() ? "" : ", ") + std::string(effects_[e]->name());
+  if (!readers.empty()) out.push_back({"velocity gradient (for " + readers + ")", gradient_.seconds()});
   return out;
 }
 

@@ -3,6 +3,7 @@
 // the effects the scene lists. The integrator (integrate/predictor_corrector) is the one place that
 // advances time; it calls evaluate() for the rates and chooseDt() for the step.
 #include <array>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
@@ -64,9 +65,12 @@ class Simulation {
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
   /// Each fill's particle count and extent as the initial state placed them.
   const std::vector<FillReport>& fillReports() const { return fillReports_; }
-  /// Wall time per effect; the effects summed in the fused pass share one entry, "pair pass (names)".
+  /// Wall time per effect; the effects summed in the fused pass share one entry, "pair pass (names)", and
+  /// the velocity gradient that effects read has one of its own, "velocity gradient (for names)".
   std::vector<EffectTiming> timings() const;
   double neighbourSeconds() const { return neighbourSeconds_; }
+  /// Of neighbourSeconds(): the pairs' kernel values (W, F) computed for each evaluation, s.
+  double kernelSeconds() const { return list_.kernelSeconds(); }
   long neighbourBuilds() const { return list_.builds(); }  // list builds so far (the others were refreshes)
   /// What the effects record with a frame of the state last evaluated (Effect::frameValues). On several
   /// ranks a collective call, on every rank's own particles (not on a gathered state).
@@ -78,6 +82,15 @@ class Simulation {
 
  private:
   void runStage(Stage stage, StepContext& ctx, bool checkEach, std::string& culprit);
+  /// The clocks before an effect's apply(), for charge().
+  struct EffectClock {
+    std::chrono::steady_clock::time_point start;
+    double gradientSeconds;
+    long gradientReads;
+  };
+  EffectClock startClock() const;
+  /// Adds the wall time since `clock` to effect e's, but for the velocity gradient it computed meanwhile.
+  void charge(std::size_t e, const EffectClock& clock);
   /// Whether some particle of some rank holds a non-finite state or rate (collective on several ranks:
   /// every rank names the same effect).
   bool nonFiniteOnAnyRank() const;
@@ -94,6 +107,7 @@ class Simulation {
   std::vector<std::unique_ptr<Effect>> effects_;
   std::vector<double> effectSeconds_;
   std::vector<bool> fused_;  // effects whose pair term the fused pass has summed
+  std::vector<bool> readsGradient_;  // effects that have read the velocity gradient
   std::vector<int> termOf_;  // per effect: the index in PairTermList of the term it offers, or -1
   double pairPassSeconds_ = 0.0;
   double neighbourSeconds_ = 0.0;
