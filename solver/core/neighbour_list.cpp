@@ -1,8 +1,9 @@
 #include "core/neighbour_list.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+
+#include "core/stopwatch.hpp"
 
 namespace sedsph {
 
@@ -152,9 +153,8 @@ void NeighbourList::keep(const ParticleSet& ps) {
 }
 
 void NeighbourList::refresh(const ParticleSet& ps, const std::uint8_t* moved) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch(refreshSeconds_);
   NeighbourSearch::refresh(ps, kernel_, nb_, moved);
-  refreshSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void NeighbourList::update(const ParticleSet& ps) {

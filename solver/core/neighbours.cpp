@@ -1,8 +1,9 @@
 #include "core/neighbours.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+
+#include "core/stopwatch.hpp"
 
 namespace sedsph {
 
@@ -176,9 +177,8 @@ void NeighbourSearch::build(const ParticleSet& ps, const Kernel& kernel, Neighbo
   out.pairs = 0;
   for (std::size_t f : found) out.pairs += f;
   cutRows(out, n);
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch(buildRefreshSeconds_);
   refresh(ps, kernel, out);
-  buildRefreshSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void NeighbourSearch::follow(Neighbours& out, const std::vector<std::uint32_t>& to, std::size_t n) {

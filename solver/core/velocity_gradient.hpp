@@ -7,12 +7,12 @@
 // A row at rest among neighbours at rest (the frozen grains inside a bed: u = w = 0 exactly) is not
 // summed: each of its terms is c (0 - 0) r = +-0, and a sum of signed zeros begun at +0 is +0, so writing
 // +0 gives the bits of the sum.
-#include <chrono>
 #include <cstdint>
 #include <vector>
 
 #include "core/neighbours.hpp"
 #include "core/particle_set.hpp"
+#include "core/stopwatch.hpp"
 
 namespace sedsph {
 
@@ -32,9 +32,10 @@ class LazyVelocityGradient {
   const VelocityGradient& get(const ParticleSet& ps, const Neighbours& nb) {
     ++reads_;
     if (valid_) return grad_;
-    const auto t0 = std::chrono::steady_clock::now();
-    grad_.compute(ps, nb);
-    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    {
+      const Stopwatch watch(seconds_);
+      grad_.compute(ps, nb);
+    }
     valid_ = true;
     return grad_;
   }

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "parallel/particle_records.hpp"
-#include "parallel/stopwatch.hpp"
+#include "core/stopwatch.hpp"
 
 namespace sedsph {
 

@@ -1,6 +1,6 @@
 #pragma once
 // The wall time of a scope, added to a counter: the decomposition's share of a run (its exchanges, waiting
-// for the other ranks included).
+// for the other ranks included), the velocity gradient's and the kernel values' shares of the cost report.
 #include <chrono>
 
 namespace sedsph {
